@@ -1,0 +1,100 @@
+// The occupancy grid. Cell (x, y) is the square [x, x+1] x [y, y+1]; everything outside the
+// W x H map is blocked. Occupancy is bit-packed twice (row-major and column-major, each with a
+// one-cell blocked border) so that a run of cells in a row or a column is tested a word at a time.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hvg/geometry/point.h"
+
+namespace hvg {
+
+/// Bits of Grid::vertexMask: which of the four cells around a lattice vertex are blocked.
+enum VertexCell : uint8_t { kCellSW = 1, kCellSE = 2, kCellNW = 4, kCellNE = 8 };
+
+class Grid {
+ public:
+  Grid() = default;
+  /// A width x height grid with every cell free.
+  Grid(int width, int height);
+  /// blocked[y * width + x] != 0 marks cell (x, y) blocked. Throws hvg::Error on a size mismatch.
+  Grid(int width, int height, const std::vector<uint8_t>& blocked);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool empty() const { return width_ == 0 || height_ == 0; }
+
+  /// Cell (x, y) is blocked; cells outside the map are blocked.
+  bool blocked(int x, int y) const {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return true;
+    const size_t i = static_cast<size_t>(x + 1);
+    return (rows_[static_cast<size_t>(y + 1) * rowWords_ + (i >> 6)] >> (i & 63)) & 1U;
+  }
+  bool free(int x, int y) const { return !blocked(x, y); }
+  void setBlocked(int x, int y, bool value);
+
+  /// Number of free cells.
+  size_t freeCount() const;
+
+  /// Which of the four cells around lattice vertex (x, y) are blocked (VertexCell bits).
+  uint8_t vertexMask(int x, int y) const {
+    return static_cast<uint8_t>((blocked(x - 1, y - 1) ? kCellSW : 0) | (blocked(x, y - 1) ? kCellSE : 0) |
+                                (blocked(x - 1, y) ? kCellNW : 0) | (blocked(x, y) ? kCellNE : 0));
+  }
+  /// A lattice vertex with exactly one blocked cell among its four.
+  bool isConvexCorner(int x, int y) const {
+    const uint8_t m = vertexMask(x, y);
+    return m != 0 && (m & (m - 1)) == 0;
+  }
+  /// A lattice vertex where exactly two blocked cells touch diagonally.
+  bool isPinch(int x, int y) const {
+    const uint8_t m = vertexMask(x, y);
+    return m == (kCellSW | kCellNE) || m == (kCellSE | kCellNW);
+  }
+  /// The point lies in the closure of at least one free cell.
+  bool inFreeClosure(const Point& p) const;
+  /// A lattice vertex inside the map's closure [0, W] x [0, H].
+  bool contains(const Vertex& v) const {
+    return v.x >= 0 && v.y >= 0 && v.x <= width_ && v.y <= height_;
+  }
+
+  /// True if any cell (x, y0..y1) of column x is blocked (inclusive; rows outside count blocked).
+  bool anyBlockedInColumn(int x, int y0, int y1) const;
+  /// True if any cell (x0..x1, y) of row y is blocked (inclusive; columns outside count blocked).
+  bool anyBlockedInRow(int y, int x0, int x1) const;
+  /// First blocked cell x' >= x0 in row y (x' <= x1), or x1 + 1 if none.
+  int firstBlockedInRow(int y, int x0, int x1) const;
+  /// First blocked cell y' >= y0 in column x (y' <= y1), or y1 + 1 if none.
+  int firstBlockedInColumn(int x, int y0, int y1) const;
+
+  /// Row-major bits: row y (-1..H) is rowWords() words; bit (x + 1) is cell (x, y).
+  const uint64_t* rowBits(int y) const { return &rows_[static_cast<size_t>(y + 1) * rowWords_]; }
+  size_t rowWords() const { return rowWords_; }
+  /// Column-major bits: column x (-1..W) is columnWords() words; bit (y + 1) is cell (x, y).
+  const uint64_t* columnBits(int x) const {
+    return &cols_[static_cast<size_t>(x + 1) * colWords_];
+  }
+  size_t columnWords() const { return colWords_; }
+
+  /// The map as text, one row a line, '.' free and '@' blocked, row y = 0 first.
+  std::string toString() const;
+
+ private:
+  static bool anyInRange(const uint64_t* bits, size_t lo, size_t hi);
+  static size_t firstInRange(const uint64_t* bits, size_t lo, size_t hi);
+
+  int width_ = 0;
+  int height_ = 0;
+  size_t rowWords_ = 0;
+  size_t colWords_ = 0;
+  std::vector<uint64_t> rows_;  // (H + 2) rows, border included
+  std::vector<uint64_t> cols_;  // (W + 2) columns, border included
+};
+
+/// A grid from text rows ('.' free, anything else blocked), row y = 0 first. For tests and demos.
+Grid gridFromRows(const std::vector<std::string>& rows);
+
+}  // namespace hvg

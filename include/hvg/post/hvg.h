@@ -1,0 +1,82 @@
+// The HVG engine (Senthil Kumar, Aine, Likhachev, AAAI 2021): tautens a valid path on a grid into
+// a path no longer than the shortest path homotopic to it. See docs/algorithm.md.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "hvg/domain/grid.h"
+#include "hvg/geometry/point.h"
+
+namespace hvg {
+
+class ThreadPool;
+
+struct HvgOptions {
+  unsigned threads = 0;        ///< worker threads; 0 = std::thread::hardware_concurrency()
+  bool validateInput = true;   ///< check the input with validatePath; throw hvg::Error if invalid
+  bool recordGraph = false;    ///< fill HvgResult::graph (for drawing and debugging)
+};
+
+struct HvgStats {
+  size_t inputPoints = 0;       ///< points of the path as given
+  size_t scanOrigins = 0;       ///< lattice points of the path scanned from
+  size_t horizontalCorners = 0; ///< |V_h|
+  size_t verticalCorners = 0;   ///< |V_v|
+  size_t graphVertices = 0;     ///< |V_HVG|
+  size_t edgesTested = 0;       ///< line-of-sight tests made
+  size_t edgesKept = 0;         ///< visibility edges in the graph
+  double scanMicros = 0.0;
+  double graphMicros = 0.0;
+  double searchMicros = 0.0;
+  double totalMicros = 0.0;
+  /// The graph's path would have been longer than the input (or no path was found): the input
+  /// was returned unchanged.
+  bool returnedInput = false;
+};
+
+/// What the algorithm did, for pictures (filled when HvgOptions::recordGraph is set).
+struct HvgGraph {
+  std::vector<std::pair<Point, Point>> scans;  ///< every scan, from its origin to where it stopped
+  std::vector<Vertex> horizontal;              ///< V_h
+  std::vector<Vertex> vertical;                ///< V_v
+  std::vector<Point> vertices;                 ///< V_HVG (s and g first)
+  std::vector<std::pair<size_t, size_t>> edges;  ///< visibility edges, indices into vertices
+};
+
+struct HvgResult {
+  Path path;                 ///< the tautened path; starts and ends exactly at the input's ends
+  double length = 0.0;       ///< its Euclidean length
+  double inputLength = 0.0;  ///< the input's Euclidean length
+  HvgStats stats;
+  HvgGraph graph;
+};
+
+/// The engine owns a pool of worker threads, created once and reused by every call.
+/// Results do not depend on the number of threads.
+class HvgEngine {
+ public:
+  explicit HvgEngine(HvgOptions options = {});
+  ~HvgEngine();
+  HvgEngine(const HvgEngine&) = delete;
+  HvgEngine& operator=(const HvgEngine&) = delete;
+
+  const HvgOptions& options() const { return options_; }
+
+  /// Tautens a valid path (any polyline: lattice or not). Throws hvg::Error naming the segment
+  /// and the rule if options().validateInput and the path is invalid. An empty path gives an
+  /// empty result; a single point (or s = g) gives that point.
+  HvgResult run(const Grid& grid, const Path& path);
+  HvgResult run(const Grid& grid, const LatticePath& path);
+
+ private:
+  HvgOptions options_;
+  std::unique_ptr<ThreadPool> pool_;
+};
+
+/// One call: a temporary engine (and thread pool) for one path.
+HvgResult tautenPath(const Grid& grid, const Path& path, const HvgOptions& options = {});
+
+}  // namespace hvg

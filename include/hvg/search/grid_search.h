@@ -1,0 +1,32 @@
+// The common interface of every search on the corner lattice (A*, weighted A*, JPS, Theta*,
+// Lazy Theta*, ANYA). Each search object is bound to one grid and reuses its memory across queries.
+#pragma once
+
+#include <cstddef>
+
+#include "hvg/domain/grid.h"
+#include "hvg/geometry/point.h"
+
+namespace hvg {
+
+/// What a search returns. A query with no path is a normal result (found == false), not an error.
+struct SearchResult {
+  bool found = false;
+  /// Start to goal. Grid searches give every lattice vertex visited; any-angle searches their
+  /// turning points.
+  LatticePath path;
+  double length = 0.0;  ///< Euclidean length of path (octile length for a grid path)
+  size_t expanded = 0;  ///< nodes expanded
+  size_t generated = 0; ///< nodes pushed on the open list
+};
+
+class GridSearch {
+ public:
+  virtual ~GridSearch() = default;
+  /// Throws hvg::Error if start or goal is outside the map or touches no free cell.
+  virtual SearchResult search(const Vertex& start, const Vertex& goal) = 0;
+  /// The name used on the command line (astar, wastar, jps, theta, lazytheta, anya).
+  virtual const char* name() const = 0;
+};
+
+}  // namespace hvg

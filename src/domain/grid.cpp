@@ -1,0 +1,160 @@
+#include "hvg/domain/grid.h"
+
+#include <limits>
+
+#include "hvg/util/error.h"
+
+namespace hvg {
+
+namespace {
+constexpr size_t wordsFor(int bits) { return (static_cast<size_t>(bits) + 63) / 64; }
+}  // namespace
+
+Grid::Grid(int width, int height) {
+  if (width < 0 || height < 0) throw Error("grid size must be non-negative");
+  constexpr int kMaxSide = 1 << 20;
+  if (width > kMaxSide || height > kMaxSide) throw Error("grid side larger than 2^20 cells");
+  width_ = width;
+  height_ = height;
+  rowWords_ = wordsFor(width + 2);
+  colWords_ = wordsFor(height + 2);
+  // Start all blocked (border and padding bits included), then free the map's cells.
+  rows_.assign(static_cast<size_t>(height + 2) * rowWords_, ~uint64_t{0});
+  cols_.assign(static_cast<size_t>(width + 2) * colWords_, ~uint64_t{0});
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) setBlocked(x, y, false);
+}
+
+Grid::Grid(int width, int height, const std::vector<uint8_t>& blocked) : Grid(width, height) {
+  if (blocked.size() != static_cast<size_t>(width) * static_cast<size_t>(height))
+    throw Error("grid occupancy has " + std::to_string(blocked.size()) + " cells, expected " +
+                std::to_string(static_cast<size_t>(width) * static_cast<size_t>(height)));
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (blocked[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)])
+        setBlocked(x, y, true);
+}
+
+void Grid::setBlocked(int x, int y, bool value) {
+  if (x < 0 || y < 0 || x >= width_ || y >= height_)
+    throw Error("cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                std::to_string(width_) + " x " + std::to_string(height_) + " grid");
+  const size_t rx = static_cast<size_t>(x + 1);
+  const size_t cy = static_cast<size_t>(y + 1);
+  uint64_t& rw = rows_[cy * rowWords_ + (rx >> 6)];
+  uint64_t& cw = cols_[rx * colWords_ + (cy >> 6)];
+  const uint64_t rbit = uint64_t{1} << (rx & 63);
+  const uint64_t cbit = uint64_t{1} << (cy & 63);
+  if (value) {
+    rw |= rbit;
+    cw |= cbit;
+  } else {
+    rw &= ~rbit;
+    cw &= ~cbit;
+  }
+}
+
+size_t Grid::freeCount() const {
+  size_t n = 0;
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) n += free(x, y) ? 1 : 0;
+  return n;
+}
+
+bool Grid::inFreeClosure(const Point& p) const {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+  if (p.x < 0 || p.y < 0 || p.x > width_ || p.y > height_) return false;
+  const int fx = static_cast<int>(std::floor(p.x));
+  const int fy = static_cast<int>(std::floor(p.y));
+  // Candidate cells: the one containing p, and its neighbours when p is on a cell boundary.
+  const bool onX = std::floor(p.x) == p.x;
+  const bool onY = std::floor(p.y) == p.y;
+  for (int dx = onX ? -1 : 0; dx <= 0; ++dx)
+    for (int dy = onY ? -1 : 0; dy <= 0; ++dy)
+      if (free(fx + dx, fy + dy)) return true;
+  return false;
+}
+
+bool Grid::anyInRange(const uint64_t* bits, size_t lo, size_t hi) {
+  // Bits lo..hi inclusive.
+  size_t wlo = lo >> 6;
+  const size_t whi = hi >> 6;
+  const uint64_t loMask = ~uint64_t{0} << (lo & 63);
+  const uint64_t hiMask = ~uint64_t{0} >> (63 - (hi & 63));
+  if (wlo == whi) return (bits[wlo] & loMask & hiMask) != 0;
+  if (bits[wlo] & loMask) return true;
+  for (++wlo; wlo < whi; ++wlo)
+    if (bits[wlo]) return true;
+  return (bits[whi] & hiMask) != 0;
+}
+
+size_t Grid::firstInRange(const uint64_t* bits, size_t lo, size_t hi) {
+  size_t w = lo >> 6;
+  const size_t whi = hi >> 6;
+  uint64_t word = bits[w] & (~uint64_t{0} << (lo & 63));
+  while (true) {
+    if (w == whi) word &= ~uint64_t{0} >> (63 - (hi & 63));
+    if (word) return (w << 6) + static_cast<size_t>(__builtin_ctzll(word));
+    if (w == whi) return hi + 1;
+    word = bits[++w];
+  }
+}
+
+bool Grid::anyBlockedInColumn(int x, int y0, int y1) const {
+  if (y0 > y1) return false;
+  if (x < 0 || x >= width_ || y0 < 0 || y1 >= height_) return true;
+  return anyInRange(columnBits(x), static_cast<size_t>(y0 + 1), static_cast<size_t>(y1 + 1));
+}
+
+bool Grid::anyBlockedInRow(int y, int x0, int x1) const {
+  if (x0 > x1) return false;
+  if (y < 0 || y >= height_ || x0 < 0 || x1 >= width_) return true;
+  return anyInRange(rowBits(y), static_cast<size_t>(x0 + 1), static_cast<size_t>(x1 + 1));
+}
+
+int Grid::firstBlockedInRow(int y, int x0, int x1) const {
+  if (x0 > x1) return x1 + 1;
+  if (y < 0 || y >= height_ || x0 < 0 || x0 >= width_) return x0;
+  const int hi = x1 < width_ ? x1 : width_;  // column width_ is the blocked border
+  const int found =
+      static_cast<int>(firstInRange(rowBits(y), static_cast<size_t>(x0 + 1),
+                                    static_cast<size_t>(hi + 1))) - 1;
+  return found <= x1 ? found : x1 + 1;
+}
+
+int Grid::firstBlockedInColumn(int x, int y0, int y1) const {
+  if (y0 > y1) return y1 + 1;
+  if (x < 0 || x >= width_ || y0 < 0 || y0 >= height_) return y0;
+  const int hi = y1 < height_ ? y1 : height_;  // row height_ is the blocked border
+  const int found =
+      static_cast<int>(firstInRange(columnBits(x), static_cast<size_t>(y0 + 1),
+                                    static_cast<size_t>(hi + 1))) - 1;
+  return found <= y1 ? found : y1 + 1;
+}
+
+std::string Grid::toString() const {
+  std::string s;
+  s.reserve(static_cast<size_t>(width_ + 1) * static_cast<size_t>(height_));
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) s += blocked(x, y) ? '@' : '.';
+    s += '\n';
+  }
+  return s;
+}
+
+Grid gridFromRows(const std::vector<std::string>& rows) {
+  const int h = static_cast<int>(rows.size());
+  const int w = h > 0 ? static_cast<int>(rows[0].size()) : 0;
+  Grid g(w, h);
+  for (int y = 0; y < h; ++y) {
+    if (static_cast<int>(rows[static_cast<size_t>(y)].size()) != w)
+      throw Error("row " + std::to_string(y) + " has " +
+                  std::to_string(rows[static_cast<size_t>(y)].size()) + " cells, expected " +
+                  std::to_string(w));
+    for (int x = 0; x < w; ++x)
+      if (rows[static_cast<size_t>(y)][static_cast<size_t>(x)] != '.') g.setBlocked(x, y, true);
+  }
+  return g;
+}
+
+}  // namespace hvg

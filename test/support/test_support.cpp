@@ -1,0 +1,26 @@
+#include "support/test_support.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace hvg::test {
+
+std::string sharedMapsDir() {
+  if (const char* env = std::getenv("HVG_SHARED_MAPS")) return env;
+  return HVG_SHARED_MAPS_DIR;
+}
+
+bool haveSharedMaps() { return std::filesystem::is_directory(sharedMapsDir()); }
+
+std::string sourceDir() { return HVG_SOURCE_DIR; }
+
+Grid randomGrid(int w, int h, double density, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  Grid g(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (static_cast<double>(rng() >> 11) * 0x1.0p-53 < density) g.setBlocked(x, y, true);
+  return g;
+}
+
+}  // namespace hvg::test
