@@ -6,7 +6,9 @@ function(hvg_add_tests folder)
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE HVG_SHARED_MAPS_DIR="${HVG_SHARED_MAPS_DIR}"
-                                               HVG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                               HVG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               HVG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                                               HVG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     hvg_warnings(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${folder})
