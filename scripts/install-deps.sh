@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages hvg builds with, only if one is missing (no apt call otherwise).
+set -euo pipefail
+
+PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  libompl-dev libcgal-dev libeigen3-dev libboost-dev libboost-filesystem-dev
+  libboost-program-options-dev libboost-serialization-dev libboost-system-dev
+  libgtest-dev libbenchmark-dev libpng-dev libcairo2-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  echo "hvg: all ${#PACKAGES[@]} build packages are installed"
+  exit 0
+fi
+
+echo "hvg: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y --no-install-recommends "${missing[@]}"
