@@ -1,0 +1,180 @@
+#include "cli.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "hvg/util/error.h"
+
+#if __has_include("hvg/search/planners.h")
+#include "hvg/search/planners.h"
+#define HVG_CLI_HAVE_PLANNERS 1
+#endif
+#if __has_include("hvg/post/greedy.h")
+#include "hvg/post/greedy.h"
+#define HVG_CLI_HAVE_GREEDY 1
+#endif
+#if __has_include("hvg/post/string_pull.h")
+#include "hvg/post/string_pull.h"
+#define HVG_CLI_HAVE_STRING_PULL 1
+#endif
+
+namespace hvg::cli {
+
+namespace {
+
+bool parseInt(const std::string& text, int32_t* value) {
+  size_t b = 0;
+  size_t e = text.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(text[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(text[e - 1]))) --e;
+  if (b < e && text[b] == '+') ++b;
+  if (b == e) return false;
+  const char* first = text.data() + b;
+  const char* last = text.data() + e;
+  auto [ptr, ec] = std::from_chars(first, last, *value);
+  return ec == std::errc() && ptr == last;
+}
+
+double elapsedMicros(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - since)
+      .count();
+}
+
+}  // namespace
+
+Vertex parseLatticePoint(const std::string& option, const std::string& text) {
+  const size_t comma = text.find(',');
+  Vertex v;
+  if (comma == std::string::npos || !parseInt(text.substr(0, comma), &v.x) ||
+      !parseInt(text.substr(comma + 1), &v.y))
+    throw UsageError(option + ": expected a lattice point X,Y (two integers, e.g. 12,34), got '" +
+                     text + "'");
+  return v;
+}
+
+void checkQueryPoint(const Grid& grid, const Vertex& v, const std::string& option) {
+  const std::string where = option + " " + std::to_string(v.x) + "," + std::to_string(v.y);
+  if (!grid.contains(v))
+    throw UsageError(where + " is outside the map: lattice points run from 0,0 to " +
+                     std::to_string(grid.width()) + "," + std::to_string(grid.height()));
+  if (!grid.inFreeClosure(toPoint(v)))
+    throw UsageError(where + " touches no free cell (all four cells around it are blocked)");
+}
+
+std::vector<std::string> plannerNames() {
+#ifdef HVG_CLI_HAVE_PLANNERS
+  return searchNames();
+#else
+  return {};
+#endif
+}
+
+std::vector<std::string> postNames() {
+  std::vector<std::string> names{"none", "hvg"};
+#ifdef HVG_CLI_HAVE_GREEDY
+  names.push_back("greedy");
+#endif
+#ifdef HVG_CLI_HAVE_STRING_PULL
+  names.push_back("stringpull");
+#endif
+  return names;
+}
+
+void checkPlannerName(const std::string& name) {
+  const std::vector<std::string> names = plannerNames();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw UsageError("--planner: unknown planner '" + name + "'; valid planners: " + join(names));
+}
+
+void checkPostName(const std::string& name) {
+  const std::vector<std::string> names = postNames();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw UsageError("--post: unknown post-processor '" + name +
+                     "'; valid post-processors: " + join(names));
+}
+
+std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight) {
+  checkPlannerName(name);
+#ifdef HVG_CLI_HAVE_PLANNERS
+  return makeSearch(name, grid, weight);
+#else
+  (void)grid;
+  (void)weight;
+  throw UsageError("this hvg was built without planners");
+#endif
+}
+
+PostProcessor::PostProcessor(std::string name, unsigned threads, bool recordGraph)
+    : name_(std::move(name)) {
+  checkPostName(name_);
+  if (name_ == "hvg") {
+    HvgOptions options;
+    options.threads = threads;
+    options.recordGraph = recordGraph;
+    engine_ = std::make_unique<HvgEngine>(options);
+  }
+}
+
+PostOutcome PostProcessor::run(const Grid& grid, const LatticePath& path) {
+  PostOutcome out;
+  if (name_ == "none") {
+    out.path = toPath(path);
+    return out;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  if (engine_) {
+    HvgResult r = engine_->run(grid, path);
+    out.micros = elapsedMicros(t0);
+    out.isHvg = true;
+    out.path = std::move(r.path);
+    out.stats = r.stats;
+    out.graph = std::move(r.graph);
+    return out;
+  }
+  const Path input = toPath(path);
+#ifdef HVG_CLI_HAVE_GREEDY
+  if (name_ == "greedy") out.path = greedySmooth(grid, input);
+#endif
+#ifdef HVG_CLI_HAVE_STRING_PULL
+  if (name_ == "stringpull") out.path = stringPull(grid, input);
+#endif
+  out.micros = elapsedMicros(t0);
+  return out;
+}
+
+std::string exact(double x) {
+  char buf[64];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  if (ec != std::errc()) return "nan";
+  return std::string(buf, ptr);
+}
+
+std::string fixed(double x, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+std::string micros(double us) {
+  char buf[64];
+  if (us < 100.0)
+    std::snprintf(buf, sizeof buf, "%.1f µs", us);
+  else
+    std::snprintf(buf, sizeof buf, "%.0f µs", us);
+  return buf;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) {
+    if (!out.empty()) out += ", ";
+    out += item;
+  }
+  return out.empty() ? std::string("(none)") : out;
+}
+
+}  // namespace hvg::cli

@@ -1,0 +1,87 @@
+// Shared pieces of the hvg command line: argument checks, the planner and post-processor
+// registry, number formatting. See docs/cli.md.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "hvg/domain/grid.h"
+#include "hvg/geometry/point.h"
+#include "hvg/post/hvg.h"
+#include "hvg/search/grid_search.h"
+
+namespace hvg::cli {
+
+/// Exit codes: 0 success, 1 bad input file (or any failure while running), 2 usage error,
+/// 3 a result failed its own check (an invalid final path).
+constexpr int kExitInput = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitCheck = 3;
+
+/// A command-line argument that is wrong (exit code 2).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// "12,34" -> (12, 34). Throws UsageError naming the option if it is not two integers.
+Vertex parseLatticePoint(const std::string& option, const std::string& text);
+/// Throws UsageError if v is outside the map's closure or touches no free cell.
+void checkQueryPoint(const Grid& grid, const Vertex& v, const std::string& option);
+
+/// Planner names accepted by --planner (hvg::searchNames()).
+std::vector<std::string> plannerNames();
+/// Post-processor names accepted by --post: none, hvg, greedy, stringpull.
+std::vector<std::string> postNames();
+/// Throw UsageError listing the valid names if name is not one of them.
+void checkPlannerName(const std::string& name);
+void checkPostName(const std::string& name);
+/// The search named name (checked with checkPlannerName).
+std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight);
+
+/// The result of one post-processing call.
+struct PostOutcome {
+  Path path;
+  double micros = 0.0;
+  bool isHvg = false;
+  HvgStats stats;  ///< filled for hvg
+  HvgGraph graph;  ///< filled for hvg when the graph is recorded
+};
+
+/// One post-processor, reusable across queries (the HVG engine keeps its thread pool).
+class PostProcessor {
+ public:
+  PostProcessor(std::string name, unsigned threads, bool recordGraph);
+  const std::string& name() const { return name_; }
+  PostOutcome run(const Grid& grid, const LatticePath& path);
+
+ private:
+  std::string name_;
+  std::unique_ptr<HvgEngine> engine_;
+};
+
+/// The shortest decimal text that reads back as exactly x ("nan", "inf" for those).
+std::string exact(double x);
+/// x with `digits` decimals.
+std::string fixed(double x, int digits);
+/// A duration in microseconds, e.g. "1234 µs" or "12.3 ms".
+std::string micros(double us);
+/// Joined with ", ".
+std::string join(const std::vector<std::string>& items);
+
+/// What a parsed subcommand runs; returns the exit code.
+using Action = std::function<int()>;
+
+/// The subcommands. Each adds itself to app; once parsed, it sets *action to run it.
+void addPlanCommand(CLI::App& app, Action* action);
+void addScenCommand(CLI::App& app, Action* action);
+void addGenCommand(CLI::App& app, Action* action);
+void addDemoCommand(CLI::App& app, Action* action);
+
+}  // namespace hvg::cli

@@ -1,0 +1,86 @@
+// hvg demo: A* + HVG on the bundled Berlin street map, with pictures.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli.h"
+#include "hvg/io/image.h"
+#include "hvg/util/error.h"
+#include "query.h"
+
+namespace hvg::cli {
+
+namespace {
+
+struct DemoArgs {
+  std::string map = std::string(HVG_DATA_DIR) + "/Berlin_0_256.map";
+  // A long query of Berlin_0_256.map.scen (bucket 92): across the city, many turns.
+  std::string start = "3,42";
+  std::string goal = "250,249";
+  std::string out = ".";
+  unsigned threads = 0;
+};
+
+int runDemo(const DemoArgs& a) {
+  const Vertex start = parseLatticePoint("--start", a.start);
+  const Vertex goal = parseLatticePoint("--goal", a.goal);
+  if (!std::filesystem::exists(a.map))
+    throw Error(a.map + ": the demo map is missing (the bundled data folder is " HVG_DATA_DIR
+                        "; give another with --map)");
+  const Grid grid = readMap(a.map);
+  checkQueryPoint(grid, start, "--start");
+  checkQueryPoint(grid, goal, "--goal");
+
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (!std::filesystem::is_directory(a.out))
+    throw Error(a.out + ": cannot create the output folder");
+
+  std::unique_ptr<GridSearch> astar = makePlanner("astar", grid, 1.0);
+  PostProcessor hvg("hvg", a.threads, true);
+  const QueryRun run = runQuery(grid, *astar, hvg, start, goal);
+  const QueryNames names{a.map, "astar", "hvg"};
+  const std::string mapName = std::filesystem::path(a.map).filename().string();
+  std::cout << "hvg demo: " << mapName << " (" << grid.width() << " x " << grid.height()
+            << "), A* + HVG from " << a.start << " to " << a.goal << "\n";
+  if (!run.search.found) {
+    std::cout << "A* found no path\n";
+    return 0;
+  }
+  std::cout << describeQuery(grid, names, run);
+
+  // The same grid path through the other post-processors, for comparison.
+  for (const std::string& other : postNames()) {
+    if (other == "none" || other == "hvg") continue;
+    PostProcessor p(other, a.threads, false);
+    const PostOutcome o = p.run(grid, run.search.path);
+    const bool valid = validatePath(grid, o.path).valid();
+    std::cout << "compare  " << other << ": length " << fixed(pathLength(o.path), 6) << ", "
+              << o.path.size() << " vertices, " << micros(o.micros)
+              << (valid ? "" : " (INVALID path)") << "\n";
+  }
+
+  const std::string png = (std::filesystem::path(a.out) / "hvg-demo.png").string();
+  const std::string svg = (std::filesystem::path(a.out) / "hvg-demo.svg").string();
+  drawQuery(grid, names, run, png, false);
+  drawQuery(grid, names, run, svg, true);
+  std::cout << "A* " << fixed(run.search.length, 3) << " -> HVG " << fixed(run.finalLength, 3)
+            << "\npicture  " << png << "\npicture  " << svg << "\n";
+  return run.check.valid() ? 0 : kExitCheck;
+}
+
+}  // namespace
+
+void addDemoCommand(CLI::App& app, Action* action) {
+  auto args = std::make_shared<DemoArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "demo", "A* + HVG on the bundled Berlin street map; writes hvg-demo.png and hvg-demo.svg.");
+  sub->add_option("--out", args->out, "Folder for the pictures (default: the current folder)");
+  sub->add_option("--map", args->map, "Another map (default: the bundled Berlin_0_256.map)");
+  sub->add_option("--start", args->start, "Start lattice point X,Y (default 3,42)");
+  sub->add_option("--goal", args->goal, "Goal lattice point X,Y (default 250,249)");
+  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)");
+  sub->callback([args, action] { *action = [args] { return runDemo(*args); }; });
+}
+
+}  // namespace hvg::cli

@@ -1,0 +1,93 @@
+// hvg plan: one query on a map.
+#include <iostream>
+#include <memory>
+
+#include "cli.h"
+#include "hvg/io/image.h"
+#include "query.h"
+
+namespace hvg::cli {
+
+namespace {
+
+struct PlanArgs {
+  std::string map;
+  std::string start;
+  std::string goal;
+  std::string planner = "astar";
+  std::string post = "hvg";
+  unsigned threads = 0;
+  double weight = 3.0;
+  std::string svg;
+  std::string png;
+  bool json = false;
+  int threshold = 128;
+  bool invert = false;
+};
+
+int runPlan(const PlanArgs& a) {
+  checkPlannerName(a.planner);
+  checkPostName(a.post);
+  const Vertex start = parseLatticePoint("--start", a.start);
+  const Vertex goal = parseLatticePoint("--goal", a.goal);
+  ImageOptions image;
+  image.threshold = a.threshold;
+  image.darkIsBlocked = !a.invert;
+  const Grid grid = readMap(a.map, image);
+  checkQueryPoint(grid, start, "--start");
+  checkQueryPoint(grid, goal, "--goal");
+
+  std::unique_ptr<GridSearch> search = makePlanner(a.planner, grid, a.weight);
+  PostProcessor post(a.post, a.threads, !a.svg.empty() || !a.png.empty());
+  const QueryRun run = runQuery(grid, *search, post, start, goal);
+  const QueryNames names{
+      a.map, a.planner == "wastar" ? "wastar(w=" + exact(a.weight) + ")" : a.planner, a.post};
+
+  if (!a.svg.empty()) drawQuery(grid, names, run, a.svg, true);
+  if (!a.png.empty()) drawQuery(grid, names, run, a.png, false);
+  if (a.json) {
+    nlohmann::ordered_json j = queryJson(grid, names, run);
+    if (!a.svg.empty()) j["svg"] = a.svg;
+    if (!a.png.empty()) j["png"] = a.png;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << describeQuery(grid, names, run);
+    if (!a.svg.empty()) std::cout << "svg      " << a.svg << "\n";
+    if (!a.png.empty()) std::cout << "png      " << a.png << "\n";
+  }
+  if (run.search.found && !run.check.valid()) {
+    std::cerr << "hvg plan: error: the final path is invalid: " << run.check.message << "\n";
+    return kExitCheck;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app, Action* action) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "plan", "Plan one query: search a grid path, post-process it, report lengths and times.");
+  sub->add_option("--map", args->map, "Map file: MovingAI .map, or a PNG/PGM/PPM image")
+      ->required();
+  sub->add_option("--start", args->start, "Start lattice point X,Y (cell corners, 0..W, 0..H)")
+      ->required();
+  sub->add_option("--goal", args->goal, "Goal lattice point X,Y")->required();
+  sub->add_option("--planner", args->planner,
+                  "Grid search: " + join(plannerNames()) + " (default astar)");
+  sub->add_option("--post", args->post, "Post-processor: " + join(postNames()) + " (default hvg)");
+  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)");
+  sub->add_option("--weight", args->weight, "Weight of wastar (default 3)")
+      ->check(CLI::Range(1.0, 1e9));
+  sub->add_option("--svg", args->svg, "Write a picture as SVG");
+  sub->add_option("--png", args->png, "Write a picture as PNG");
+  sub->add_flag("--json", args->json, "Print the report and both paths as JSON");
+  sub->add_option("--threshold", args->threshold,
+                  "Images: grey level (0..255) below which a pixel is dark (default 128)")
+      ->check(CLI::Range(0, 255));
+  sub->add_flag("--invert", args->invert,
+                "Images: light pixels are obstacles instead of dark ones");
+  sub->callback([args, action] { *action = [args] { return runPlan(*args); }; });
+}
+
+}  // namespace hvg::cli

@@ -1,0 +1,160 @@
+#include "query.h"
+
+#include <chrono>
+#include <filesystem>
+#include <sstream>
+
+#include "render/render.h"
+
+namespace hvg::cli {
+
+namespace {
+
+std::string point(const Vertex& v) { return std::to_string(v.x) + "," + std::to_string(v.y); }
+
+std::string change(double from, double to) {
+  if (from <= 0.0) return "";
+  const double pct = (to - from) / from * 100.0;
+  return " (" + std::string(pct > 0 ? "+" : "") + fixed(pct, 2) + "%)";
+}
+
+std::string hvgLine(const HvgStats& s) {
+  std::ostringstream out;
+  out << "scans " << micros(s.scanMicros) << ", graph " << micros(s.graphMicros) << ", search "
+      << micros(s.searchMicros) << "; |V_h| " << s.horizontalCorners << ", |V_v| "
+      << s.verticalCorners << ", |V_HVG| " << s.graphVertices << ", edges " << s.edgesKept << " ("
+      << s.edgesTested << " tested), " << s.scanOrigins << " scan origins"
+      << (s.returnedInput ? "; returned the input unchanged" : "");
+  return out.str();
+}
+
+nlohmann::ordered_json pathJson(const Path& path) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const Point& p : path) out.push_back({p.x, p.y});
+  return out;
+}
+
+}  // namespace
+
+QueryRun runQuery(const Grid& grid, GridSearch& search, PostProcessor& post, const Vertex& start,
+                  const Vertex& goal) {
+  QueryRun run;
+  run.start = start;
+  run.goal = goal;
+  const auto t0 = std::chrono::steady_clock::now();
+  run.search = search.search(start, goal);
+  run.searchMicros =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  if (!run.search.found) return run;
+  run.post = post.run(grid, run.search.path);
+  run.finalPath = run.post.path;
+  run.finalLength = pathLength(run.finalPath);
+  run.check = validatePath(grid, run.finalPath);
+  return run;
+}
+
+std::string describeQuery(const Grid& grid, const QueryNames& names, const QueryRun& run) {
+  std::ostringstream out;
+  out << "map      " << names.map << " (" << grid.width() << " x " << grid.height() << ", "
+      << grid.freeCount() << " free cells)\n";
+  out << "query    " << point(run.start) << " -> " << point(run.goal) << "\n";
+  const SearchResult& s = run.search;
+  if (!s.found) {
+    out << "search   " << names.planner << ": no path (" << s.expanded << " expanded, "
+        << micros(run.searchMicros) << ")\n";
+    return out.str();
+  }
+  out << "search   " << names.planner << ": length " << fixed(s.length, 6) << ", " << s.path.size()
+      << " vertices, " << s.expanded << " expanded, " << micros(run.searchMicros) << "\n";
+  out << "post     " << names.post << ": length " << fixed(run.finalLength, 6)
+      << change(s.length, run.finalLength) << ", " << run.finalPath.size() << " vertices, "
+      << micros(run.post.micros) << "\n";
+  if (run.post.isHvg) out << "hvg      " << hvgLine(run.post.stats) << "\n";
+  out << "check    "
+      << (run.check.valid() ? std::string("the final path is valid (validatePath)")
+                            : "INVALID final path: " + run.check.message)
+      << "\n";
+  return out.str();
+}
+
+nlohmann::ordered_json queryJson(const Grid& grid, const QueryNames& names, const QueryRun& run) {
+  nlohmann::ordered_json j;
+  j["map"] = names.map;
+  j["width"] = grid.width();
+  j["height"] = grid.height();
+  j["start"] = {run.start.x, run.start.y};
+  j["goal"] = {run.goal.x, run.goal.y};
+  j["planner"] = names.planner;
+  j["post"] = names.post;
+  j["found"] = run.search.found;
+  const SearchResult& s = run.search;
+  j["search"] = {{"length", s.found ? nlohmann::ordered_json(s.length) : nullptr},
+                 {"vertices", s.path.size()},
+                 {"expanded", s.expanded},
+                 {"generated", s.generated},
+                 {"micros", run.searchMicros}};
+  if (!s.found) return j;
+  nlohmann::ordered_json post = {
+      {"length", run.finalLength}, {"vertices", run.finalPath.size()}, {"micros", run.post.micros}};
+  if (run.post.isHvg) {
+    const HvgStats& h = run.post.stats;
+    post["hvg"] = {{"scan_micros", h.scanMicros},
+                   {"graph_micros", h.graphMicros},
+                   {"search_micros", h.searchMicros},
+                   {"total_micros", h.totalMicros},
+                   {"input_points", h.inputPoints},
+                   {"scan_origins", h.scanOrigins},
+                   {"horizontal_corners", h.horizontalCorners},
+                   {"vertical_corners", h.verticalCorners},
+                   {"graph_vertices", h.graphVertices},
+                   {"edges_tested", h.edgesTested},
+                   {"edges_kept", h.edgesKept},
+                   {"returned_input", h.returnedInput}};
+  }
+  j["postprocessing"] = post;
+  j["length"] = run.finalLength;
+  j["valid"] = run.check.valid();
+  if (!run.check.valid()) j["invalid_reason"] = run.check.message;
+  j["path"] = pathJson(run.finalPath);
+  j["grid_path"] = pathJson(toPath(s.path));
+  return j;
+}
+
+void drawQuery(const Grid& grid, const QueryNames& names, const QueryRun& run,
+               const std::string& file, bool svg) {
+  Drawing d;
+  d.grid = &grid;
+  d.title = std::filesystem::path(names.map).filename().string() + " (" +
+            std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
+            "): " + names.planner + " + " + names.post;
+  d.start = toPoint(run.start);
+  d.goal = toPoint(run.goal);
+  const SearchResult& s = run.search;
+  if (!s.found) {
+    d.notes.push_back(names.planner + " found no path");
+  } else {
+    d.paths.push_back(gridPathLayer(toPath(s.path), names.planner + " path: " + fixed(s.length, 3) +
+                                                        ", " + std::to_string(s.path.size()) +
+                                                        " vertices"));
+    if (names.post != "none")
+      d.paths.push_back(
+          finalPathLayer(run.finalPath, names.post + ": " + fixed(run.finalLength, 3) +
+                                            change(s.length, run.finalLength) + ", " +
+                                            std::to_string(run.finalPath.size()) + " vertices"));
+    if (run.post.isHvg && !run.post.graph.vertices.empty()) d.graph = &run.post.graph;
+    std::string timing = "search " + micros(run.searchMicros);
+    if (names.post != "none") timing += ", " + names.post + " " + micros(run.post.micros);
+    if (run.post.isHvg)
+      timing += " (scans " + micros(run.post.stats.scanMicros) + ", graph " +
+                micros(run.post.stats.graphMicros) + ", search " +
+                micros(run.post.stats.searchMicros) + ")";
+    d.notes.push_back(timing);
+    if (!run.check.valid()) d.notes.push_back("INVALID final path: " + run.check.message);
+  }
+  if (svg)
+    writeSvg(d, file);
+  else
+    writePng(d, file);
+}
+
+}  // namespace hvg::cli

@@ -1,0 +1,416 @@
+#include "render/render.h"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+
+#include "hvg/util/error.h"
+
+namespace hvg {
+namespace {
+
+constexpr double kMargin = 12.0;
+constexpr double kFontSize = 14.0;
+constexpr double kLineHeight = 20.0;
+constexpr double kSwatch = 28.0;
+constexpr double kMinCanvasWidth = 640.0;
+constexpr int kMaxSurfaceSide = 32000;  // cairo's image surfaces stop at 32767 px
+
+const Rgb kBackground{0.95, 0.95, 0.95};
+const Rgb kFree{1.0, 1.0, 1.0};
+const Rgb kBlocked{0.27, 0.27, 0.29};
+const Rgb kScan{0.45, 0.72, 0.95};
+const Rgb kEdge{0.35, 0.35, 0.40};
+const Rgb kHorizontal{0.85, 0.10, 0.55};   // V_h: magenta discs
+const Rgb kVertical{0.05, 0.62, 0.55};     // V_v: teal diamonds
+const Rgb kGraphVertex{0.10, 0.10, 0.10};  // V_HVG: dark rings
+const Rgb kStart{0.10, 0.70, 0.20};
+const Rgb kGoal{0.90, 0.15, 0.15};
+const Rgb kText{0.10, 0.10, 0.10};
+
+// Where things go on the canvas.
+struct Layout {
+  int cell = 1;          // pixels per cell
+  double originX = 0.0;  // canvas position of lattice point (0, 0)
+  double originY = 0.0;
+  double mapWidth = 0.0;
+  double mapHeight = 0.0;
+  double legendY = 0.0;
+  double width = 0.0;
+  double height = 0.0;
+  double unit = 1.0;  // base line width
+};
+
+enum class Swatch { kNone, kLine, kThinAlpha, kDisc, kDiamond, kRing };
+
+struct LegendEntry {
+  Swatch swatch = Swatch::kNone;
+  Rgb color;
+  double width = 1.0;
+  double alpha = 1.0;
+  std::string text;
+};
+
+struct CairoDeleter {
+  void operator()(cairo_t* cr) const { cairo_destroy(cr); }
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+using CairoPtr = std::unique_ptr<cairo_t, CairoDeleter>;
+using SurfacePtr = std::unique_ptr<cairo_surface_t, CairoDeleter>;
+
+void setColor(cairo_t* cr, const Rgb& c, double alpha = 1.0) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
+}
+
+void setFont(cairo_t* cr, bool bold) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, kFontSize);
+}
+
+std::string formatCount(const char* what, size_t n) {
+  return std::string(what) + std::to_string(n);
+}
+
+std::vector<LegendEntry> legendEntries(const Drawing& d) {
+  std::vector<LegendEntry> out;
+  for (const PathLayer& layer : d.paths)
+    if (!layer.label.empty())
+      out.push_back({Swatch::kLine, layer.color, layer.width, 1.0, layer.label});
+  if (d.graph != nullptr) {
+    const HvgGraph& g = *d.graph;
+    out.push_back({Swatch::kThinAlpha, kScan, 0.8, 0.9, formatCount("scans: ", g.scans.size())});
+    out.push_back({Swatch::kDisc, kHorizontal, 1.0, 1.0,
+                   formatCount("V_h (horizontal scans' corners): ", g.horizontal.size())});
+    out.push_back({Swatch::kDiamond, kVertical, 1.0, 1.0,
+                   formatCount("V_v (vertical scans' corners): ", g.vertical.size())});
+    out.push_back({Swatch::kRing, kGraphVertex, 1.0, 1.0,
+                   formatCount("V_HVG (graph vertices, s and g included): ", g.vertices.size())});
+    out.push_back(
+        {Swatch::kThinAlpha, kEdge, 0.8, 0.35, formatCount("HVG edges: ", g.edges.size())});
+  }
+  auto point = [](const Point& p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%g, %g)", p.x, p.y);
+    return std::string(buf);
+  };
+  if (d.start) out.push_back({Swatch::kDisc, kStart, 1.0, 1.0, "start " + point(*d.start)});
+  if (d.goal) out.push_back({Swatch::kDisc, kGoal, 1.0, 1.0, "goal " + point(*d.goal)});
+  for (const std::string& note : d.notes) out.push_back({Swatch::kNone, kText, 1.0, 1.0, note});
+  return out;
+}
+
+Layout computeLayout(const Drawing& d, const std::vector<LegendEntry>& legend,
+                     const DrawOptions& options) {
+  Layout l;
+  const Grid& grid = *d.grid;
+  l.cell = cellPixels(grid.width(), grid.height(), options);
+  l.mapWidth = static_cast<double>(grid.width()) * l.cell;
+  l.mapHeight = static_cast<double>(grid.height()) * l.cell;
+  l.unit = std::clamp(l.cell * 0.2, 1.0, 3.0);
+
+  // Measure the text on a scratch surface so that the canvas is wide enough for the legend.
+  SurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 8, 8));
+  CairoPtr cr(cairo_create(scratch.get()));
+  double textWidth = 0.0;
+  cairo_text_extents_t ext;
+  setFont(cr.get(), true);
+  if (!d.title.empty()) {
+    cairo_text_extents(cr.get(), d.title.c_str(), &ext);
+    textWidth = ext.x_advance;
+  }
+  setFont(cr.get(), false);
+  for (const LegendEntry& e : legend) {
+    cairo_text_extents(cr.get(), e.text.c_str(), &ext);
+    const double indent = e.swatch == Swatch::kNone ? 0.0 : kSwatch + 8.0;
+    textWidth = std::max(textWidth, indent + ext.x_advance);
+  }
+
+  const double titleHeight = d.title.empty() ? 0.0 : kLineHeight + 6.0;
+  l.width =
+      std::ceil(std::max({l.mapWidth + 2 * kMargin, textWidth + 2 * kMargin, kMinCanvasWidth}));
+  l.originX = std::floor((l.width - l.mapWidth) / 2);
+  l.originY = kMargin + titleHeight;
+  l.legendY = l.originY + l.mapHeight + kMargin;
+  l.height = std::ceil(l.legendY + static_cast<double>(legend.size()) * kLineHeight + kMargin);
+  if (l.width > kMaxSurfaceSide || l.height > kMaxSurfaceSide)
+    throw Error("cannot draw a " + std::to_string(grid.width()) + "x" +
+                std::to_string(grid.height()) + " map: the picture would exceed " +
+                std::to_string(kMaxSurfaceSide) + " pixels");
+  return l;
+}
+
+double px(const Layout& l, double x) { return l.originX + x * l.cell; }
+double py(const Layout& l, double y) { return l.originY + y * l.cell; }
+
+// The map as a one-pixel-per-cell image scaled up without smoothing (fast, crisp; for PNG).
+void drawMapRaster(cairo_t* cr, const Grid& grid, const Layout& l) {
+  SurfacePtr img(cairo_image_surface_create(CAIRO_FORMAT_RGB24, grid.width(), grid.height()));
+  cairo_surface_flush(img.get());
+  unsigned char* data = cairo_image_surface_get_data(img.get());
+  const int stride = cairo_image_surface_get_stride(img.get());
+  auto pack = [](const Rgb& c) {
+    return (static_cast<uint32_t>(std::lround(c.r * 255)) << 16) |
+           (static_cast<uint32_t>(std::lround(c.g * 255)) << 8) |
+           static_cast<uint32_t>(std::lround(c.b * 255));
+  };
+  const uint32_t freePx = pack(kFree);
+  const uint32_t blockedPx = pack(kBlocked);
+  for (int y = 0; y < grid.height(); ++y) {
+    auto* row = reinterpret_cast<uint32_t*>(data + static_cast<ptrdiff_t>(y) * stride);
+    for (int x = 0; x < grid.width(); ++x) row[x] = grid.blocked(x, y) ? blockedPx : freePx;
+  }
+  cairo_surface_mark_dirty(img.get());
+  cairo_save(cr);
+  cairo_translate(cr, l.originX, l.originY);
+  cairo_scale(cr, l.cell, l.cell);
+  cairo_set_source_surface(cr, img.get(), 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_rectangle(cr, 0, 0, grid.width(), grid.height());
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
+// The map as rectangles: one per run of blocked cells in a row, all in one fill (for SVG).
+void drawMapVector(cairo_t* cr, const Grid& grid, const Layout& l) {
+  setColor(cr, kFree);
+  cairo_rectangle(cr, l.originX, l.originY, l.mapWidth, l.mapHeight);
+  cairo_fill(cr);
+  for (int y = 0; y < grid.height(); ++y) {
+    int x = 0;
+    while (x < grid.width()) {
+      if (!grid.blocked(x, y)) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      while (end < grid.width() && grid.blocked(end, y)) ++end;
+      cairo_rectangle(cr, px(l, x), py(l, y), static_cast<double>(end - x) * l.cell, l.cell);
+      x = end;
+    }
+  }
+  setColor(cr, kBlocked);
+  cairo_fill(cr);
+}
+
+void polyline(cairo_t* cr, const Layout& l, const Path& path) {
+  for (size_t i = 0; i < path.size(); ++i) {
+    if (i == 0)
+      cairo_move_to(cr, px(l, path[i].x), py(l, path[i].y));
+    else
+      cairo_line_to(cr, px(l, path[i].x), py(l, path[i].y));
+  }
+}
+
+void disc(cairo_t* cr, double x, double y, double r) {
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+}
+
+void diamond(cairo_t* cr, double x, double y, double r) {
+  cairo_move_to(cr, x, y - r);
+  cairo_line_to(cr, x + r, y);
+  cairo_line_to(cr, x, y + r);
+  cairo_line_to(cr, x - r, y);
+  cairo_close_path(cr);
+}
+
+void drawGraph(cairo_t* cr, const HvgGraph& g, const Layout& l, const DrawOptions& options) {
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  if (options.showEdges && !g.edges.empty()) {
+    for (const auto& [a, b] : g.edges) {
+      if (a >= g.vertices.size() || b >= g.vertices.size()) continue;
+      cairo_move_to(cr, px(l, g.vertices[a].x), py(l, g.vertices[a].y));
+      cairo_line_to(cr, px(l, g.vertices[b].x), py(l, g.vertices[b].y));
+    }
+    setColor(cr, kEdge, 0.35);
+    cairo_set_line_width(cr, 0.8 * l.unit);
+    cairo_stroke(cr);
+  }
+  if (options.showScans && !g.scans.empty()) {
+    for (const auto& [a, b] : g.scans) {
+      cairo_move_to(cr, px(l, a.x), py(l, a.y));
+      cairo_line_to(cr, px(l, b.x), py(l, b.y));
+    }
+    setColor(cr, kScan, 0.9);
+    cairo_set_line_width(cr, 0.8 * l.unit);
+    cairo_stroke(cr);
+  }
+}
+
+void drawCorners(cairo_t* cr, const HvgGraph& g, const Layout& l) {
+  const double small = std::clamp(l.cell * 0.28, 1.5, 6.0);
+  for (const Vertex& v : g.vertical) diamond(cr, px(l, v.x), py(l, v.y), small * 1.35);
+  setColor(cr, kVertical);
+  cairo_fill(cr);
+  for (const Vertex& v : g.horizontal) disc(cr, px(l, v.x), py(l, v.y), small * 0.8);
+  setColor(cr, kHorizontal);
+  cairo_fill(cr);
+  const double big = std::clamp(l.cell * 0.5, 3.0, 10.0);
+  for (const Point& p : g.vertices) disc(cr, px(l, p.x), py(l, p.y), big);
+  setColor(cr, kGraphVertex);
+  cairo_set_line_width(cr, std::max(1.0, 0.6 * l.unit));
+  cairo_stroke(cr);
+}
+
+void drawSwatch(cairo_t* cr, const LegendEntry& e, double x, double y, const Layout& l) {
+  const double mid = y - kFontSize * 0.35;
+  switch (e.swatch) {
+    case Swatch::kNone:
+      return;
+    case Swatch::kLine:
+    case Swatch::kThinAlpha:
+      cairo_move_to(cr, x, mid);
+      cairo_line_to(cr, x + kSwatch, mid);
+      setColor(cr, e.color, e.alpha);
+      cairo_set_line_width(cr, std::max(1.0, e.width * std::max(l.unit, 1.5)));
+      cairo_stroke(cr);
+      return;
+    case Swatch::kDisc:
+      disc(cr, x + kSwatch / 2, mid, 5.0);
+      setColor(cr, e.color);
+      cairo_fill(cr);
+      return;
+    case Swatch::kDiamond:
+      diamond(cr, x + kSwatch / 2, mid, 6.0);
+      setColor(cr, e.color);
+      cairo_fill(cr);
+      return;
+    case Swatch::kRing:
+      disc(cr, x + kSwatch / 2, mid, 7.0);
+      setColor(cr, e.color);
+      cairo_set_line_width(cr, 1.5);
+      cairo_stroke(cr);
+      return;
+  }
+}
+
+void drawAll(cairo_t* cr, const Drawing& d, const std::vector<LegendEntry>& legend, const Layout& l,
+             const DrawOptions& options, bool vectorMap) {
+  const Grid& grid = *d.grid;
+  setColor(cr, kBackground);
+  cairo_paint(cr);
+
+  if (!d.title.empty()) {
+    setFont(cr, true);
+    setColor(cr, kText);
+    cairo_move_to(cr, kMargin, kMargin + kFontSize);
+    cairo_show_text(cr, d.title.c_str());
+  }
+
+  if (vectorMap)
+    drawMapVector(cr, grid, l);
+  else
+    drawMapRaster(cr, grid, l);
+  // The border: everything outside the map is blocked.
+  cairo_rectangle(cr, l.originX - 0.5, l.originY - 0.5, l.mapWidth + 1, l.mapHeight + 1);
+  setColor(cr, kBlocked);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  if (d.graph != nullptr) drawGraph(cr, *d.graph, l, options);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (const PathLayer& layer : d.paths) {
+    if (layer.path.size() < 2) continue;
+    polyline(cr, l, layer.path);
+    setColor(cr, layer.color);
+    cairo_set_line_width(cr, layer.width * l.unit);
+    cairo_stroke(cr);
+  }
+  if (d.graph != nullptr && options.showCorners) drawCorners(cr, *d.graph, l);
+
+  const double endRadius = std::clamp(l.cell * 0.7, 4.0, 12.0);
+  auto mark = [&](const Point& p, const Rgb& c) {
+    disc(cr, px(l, p.x), py(l, p.y), endRadius);
+    setColor(cr, c);
+    cairo_fill_preserve(cr);
+    setColor(cr, kFree);
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
+  };
+  if (d.start) mark(*d.start, kStart);
+  if (d.goal) mark(*d.goal, kGoal);
+
+  setFont(cr, false);
+  double y = l.legendY + kFontSize;
+  for (const LegendEntry& e : legend) {
+    drawSwatch(cr, e, kMargin, y, l);
+    const double indent = e.swatch == Swatch::kNone ? 0.0 : kSwatch + 8.0;
+    setColor(cr, kText);
+    cairo_move_to(cr, kMargin + indent, y);
+    cairo_show_text(cr, e.text.c_str());
+    y += kLineHeight;
+  }
+}
+
+void checkDrawing(const Drawing& d, const std::string& file) {
+  if (d.grid == nullptr) throw Error("cannot draw " + file + ": the drawing has no grid");
+  if (d.grid->empty()) throw Error("cannot draw " + file + ": the grid is empty");
+}
+
+void checkStatus(cairo_status_t status, const std::string& file, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw Error(std::string("cannot write ") + what + " file " + file + ": " +
+                cairo_status_to_string(status));
+}
+
+}  // namespace
+
+PathLayer gridPathLayer(Path path, std::string label) {
+  return {std::move(path), std::move(label), Rgb{0.96, 0.55, 0.10}, 1.0};
+}
+
+PathLayer finalPathLayer(Path path, std::string label) {
+  return {std::move(path), std::move(label), Rgb{0.10, 0.35, 0.85}, 2.5};
+}
+
+int cellPixels(int width, int height, const DrawOptions& options) {
+  const int longSide = std::max({width, height, 1});
+  const int fit = std::max(1, options.maxPixels / longSide);
+  return std::clamp(fit, 1, std::max(1, options.maxCellPixels));
+}
+
+PictureGeometry pictureGeometry(const Drawing& drawing, const DrawOptions& options) {
+  checkDrawing(drawing, "a picture");
+  const Layout l = computeLayout(drawing, legendEntries(drawing), options);
+  return {static_cast<int>(l.width), static_cast<int>(l.height), l.cell, l.originX, l.originY};
+}
+
+void writePng(const Drawing& drawing, const std::string& file, const DrawOptions& options) {
+  checkDrawing(drawing, file);
+  const std::vector<LegendEntry> legend = legendEntries(drawing);
+  const Layout l = computeLayout(drawing, legend, options);
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(l.width),
+                                                static_cast<int>(l.height)));
+  checkStatus(cairo_surface_status(surface.get()), file, "PNG");
+  {
+    CairoPtr cr(cairo_create(surface.get()));
+    drawAll(cr.get(), drawing, legend, l, options, false);
+    checkStatus(cairo_status(cr.get()), file, "PNG");
+  }
+  checkStatus(cairo_surface_write_to_png(surface.get(), file.c_str()), file, "PNG");
+}
+
+void writeSvg(const Drawing& drawing, const std::string& file, const DrawOptions& options) {
+  checkDrawing(drawing, file);
+  const std::vector<LegendEntry> legend = legendEntries(drawing);
+  const Layout l = computeLayout(drawing, legend, options);
+  SurfacePtr surface(cairo_svg_surface_create(file.c_str(), l.width, l.height));
+  checkStatus(cairo_surface_status(surface.get()), file, "SVG");
+  cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
+  {
+    CairoPtr cr(cairo_create(surface.get()));
+    drawAll(cr.get(), drawing, legend, l, options, true);
+    checkStatus(cairo_status(cr.get()), file, "SVG");
+  }
+  cairo_surface_finish(surface.get());
+  checkStatus(cairo_surface_status(surface.get()), file, "SVG");
+}
+
+}  // namespace hvg
