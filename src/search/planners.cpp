@@ -1,0 +1,52 @@
+#include "hvg/search/planners.h"
+
+#include "hvg/search/astar.h"
+#include "hvg/search/jps.h"
+#include "hvg/util/error.h"
+
+namespace hvg {
+
+namespace {
+
+struct SearchEntry {
+  const char* name;
+  std::unique_ptr<GridSearch> (*make)(const Grid& grid, double weight);
+};
+
+// The registry: one line per search, in the order searchNames() lists them.
+const std::vector<SearchEntry>& registry() {
+  static const std::vector<SearchEntry> entries = {
+      {"astar",
+       [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
+         return std::make_unique<AStar>(g, 1.0);
+       }},
+      {"wastar",
+       [](const Grid& g, double w) -> std::unique_ptr<GridSearch> {
+         return std::make_unique<AStar>(g, w);
+       }},
+      {"jps",
+       [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
+         return std::make_unique<JumpPointSearch>(g);
+       }},
+  };
+  return entries;
+}
+
+}  // namespace
+
+std::unique_ptr<GridSearch> makeSearch(const std::string& name, const Grid& grid, double weight) {
+  for (const SearchEntry& e : registry())
+    if (name == e.name) return e.make(grid, weight);
+  std::string valid;
+  for (const SearchEntry& e : registry())
+    valid += (valid.empty() ? "" : ", ") + std::string(e.name);
+  throw Error("unknown search \"" + name + "\"; valid searches: " + valid);
+}
+
+std::vector<std::string> searchNames() {
+  std::vector<std::string> names;
+  for (const SearchEntry& e : registry()) names.emplace_back(e.name);
+  return names;
+}
+
+}  // namespace hvg
