@@ -1,0 +1,149 @@
+/* hvg OMPL plugin: an occupancy grid placed in the world frame of an OMPL state space. */
+#ifndef HVG_OMPL_GRID_MAP_
+#define HVG_OMPL_GRID_MAP_
+
+#include <ompl/base/State.h>
+#include <ompl/base/StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/ClassForward.h>
+
+#include <vector>
+
+#include "hvg/domain/grid.h"
+#include "hvg/geometry/point.h"
+
+namespace ompl
+{
+    namespace base
+    {
+        /// @cond IGNORE
+        OMPL_CLASS_FORWARD(GridMap);
+        /// @endcond
+
+        /** \class ompl::base::GridMapPtr
+            \brief A shared pointer wrapper for ompl::base::GridMap */
+
+        /** \brief An hvg::Grid placed in the world frame of an OMPL state space.
+
+            Cell (i, j) of the grid covers the world square
+            [x0 + i r, x0 + (i + 1) r] x [y0 + j r, y0 + (j + 1) r], where (x0, y0) is the origin
+            and r the resolution (metres per cell). Everything outside the map is blocked.
+
+            States are read from a RealVectorStateSpace (its first two coordinates) or an
+            SE2StateSpace (x and y; the yaw does not matter to the grid). All geometric decisions
+            are taken in cell units with hvg's exact predicates. The only rounding is in the map
+            from the world to cell units: c = (w - x0) / r in double precision, then snapped to the
+            nearest integer when it lies within getSnapTolerance() cells of it. Every class of the
+            plugin reads states through toCell(), so they all see the same geometry. The snap
+            makes lattice vertices (the corners that tautened paths wrap around) survive the
+            round trip cell -> world -> cell exactly, whatever the resolution; without it, a corner
+            written at 0.1 m resolution could come back 1e-15 cells inside its blocked cell. */
+        class GridMap
+        {
+        public:
+            /** \brief How the simplifier and the GridHVG planner set the yaw of the SE2 states
+                they create. The first and last state of a path always keep their yaw. */
+            enum YawMode
+            {
+                /** \brief Interpolate the yaw from the start's to the goal's by arc length. */
+                YAW_INTERPOLATE,
+                /** \brief Point each intermediate state along the segment that leaves it. */
+                YAW_ALONG_SEGMENT
+            };
+
+            /** \brief A grid whose lower-left corner is at (originX, originY) in the world, with
+                cells resolution metres wide. Throws ompl::Exception if resolution is not a
+                positive finite number or an origin coordinate is not finite. */
+            GridMap(hvg::Grid grid, double originX = 0.0, double originY = 0.0, double resolution = 1.0);
+
+            /** \brief The occupancy grid (cell units). */
+            const hvg::Grid &getGrid() const
+            {
+                return grid_;
+            }
+
+            double getOriginX() const
+            {
+                return originX_;
+            }
+
+            double getOriginY() const
+            {
+                return originY_;
+            }
+
+            /** \brief Metres per cell. */
+            double getResolution() const
+            {
+                return resolution_;
+            }
+
+            /** \brief Cell coordinates within this distance of an integer are snapped to it
+                (default 1e-9 cells; 0 disables snapping). */
+            double getSnapTolerance() const
+            {
+                return snapTolerance_;
+            }
+
+            /** \brief Throws ompl::Exception unless 0 <= tolerance < 0.5. */
+            void setSnapTolerance(double tolerance);
+
+            YawMode getYawMode() const
+            {
+                return yawMode_;
+            }
+
+            void setYawMode(YawMode mode)
+            {
+                yawMode_ = mode;
+            }
+
+            /** \brief A world point in cell units (see the class comment on snapping). */
+            hvg::Point toCell(double x, double y) const;
+
+            /** \brief A cell point in world coordinates (see the class comment on rounding). */
+            void toWorld(const hvg::Point &p, double &x, double &y) const;
+
+            /** \brief The point of a state of \e space, in cell units. Throws ompl::Exception if the
+                space is neither RealVector (dimension >= 2) nor SE2. */
+            hvg::Point cellPoint(const StateSpace *space, const State *state) const;
+
+            /** \brief Sets the position of a state of \e space to the cell point \e p (the yaw of an
+                SE2 state is left as it is). */
+            void setCellPoint(const StateSpace *space, State *state, const hvg::Point &p) const;
+
+            /** \brief The points of a path, in cell units. */
+            std::vector<hvg::Point> cellPath(const geometric::PathGeometric &path) const;
+
+            /** \brief The Euclidean length of a path in the world's x-y plane (metres). Unlike
+                PathGeometric::length(), it ignores the yaw of SE2 states. */
+            double planarLength(const geometric::PathGeometric &path) const;
+
+            /** \brief True if \e space is one this class reads states from. */
+            static bool isSupportedSpace(const StateSpace *space);
+
+            /** \brief A RealVectorStateSpace(2) whose bounds are the map's extent. */
+            StateSpacePtr makeRealVectorStateSpace() const;
+
+            /** \brief An SE2StateSpace whose x-y bounds are the map's extent. */
+            StateSpacePtr makeSE2StateSpace() const;
+
+            /** \brief Sets the yaw of the states of \e path (SE2 only; other spaces are left alone)
+                following getYawMode(); the first and last state are not changed. */
+            void assignYaw(const StateSpace *space, geometric::PathGeometric &path) const;
+
+        private:
+            double toWorldCoordinate(double c, double origin) const;
+            double toCellCoordinate(double w, double origin) const;
+
+            hvg::Grid grid_;
+            double originX_;
+            double originY_;
+            double resolution_;
+            double snapTolerance_{1e-9};
+            YawMode yawMode_{YAW_INTERPOLATE};
+        };
+    }  // namespace base
+}  // namespace ompl
+
+#endif

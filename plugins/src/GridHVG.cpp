@@ -1,0 +1,348 @@
+/* hvg OMPL plugin: the GridHVG planner. */
+#include "hvg_ompl/GridHVG.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "hvg/geometry/line_of_sight.h"
+#include "hvg/geometry/path_validator.h"
+#include "hvg/search/planners.h"
+#include "hvg/util/error.h"
+#include "hvg_ompl/GridValidityChecker.h"
+
+namespace ompl
+{
+    namespace geometric
+    {
+        namespace
+        {
+            struct Candidate
+            {
+                hvg::Vertex vertex;
+                bool pinch;
+                double distance;
+            };
+
+            // The corners of the free cells whose closure holds p, each joined to p by a valid
+            // segment (it lies in a free cell), non-pinch corners first, then nearest first.
+            std::vector<Candidate> latticeCandidates(const hvg::Grid &grid, const hvg::Point &p)
+            {
+                std::vector<int> xs{static_cast<int>(std::floor(p.x))};
+                std::vector<int> ys{static_cast<int>(std::floor(p.y))};
+                if (std::floor(p.x) == p.x)
+                    xs.push_back(xs.front() - 1);
+                if (std::floor(p.y) == p.y)
+                    ys.push_back(ys.front() - 1);
+                std::vector<Candidate> candidates;
+                for (int cy : ys)
+                    for (int cx : xs)
+                    {
+                        if (grid.blocked(cx, cy))
+                            continue;
+                        for (int dy = 0; dy <= 1; ++dy)
+                            for (int dx = 0; dx <= 1; ++dx)
+                            {
+                                const hvg::Vertex v{cx + dx, cy + dy};
+                                const bool seen = std::any_of(candidates.begin(), candidates.end(),
+                                                              [&v](const Candidate &c) { return c.vertex == v; });
+                                if (seen || !hvg::checkSegment(grid, p, hvg::toPoint(v)).valid())
+                                    continue;
+                                candidates.push_back({v, grid.isPinch(v.x, v.y), hvg::distance(p, hvg::toPoint(v))});
+                            }
+                    }
+                std::stable_sort(candidates.begin(), candidates.end(),
+                                 [](const Candidate &a, const Candidate &b)
+                                 {
+                                     if (a.pinch != b.pinch)
+                                         return !a.pinch;
+                                     if (a.distance != b.distance)
+                                         return a.distance < b.distance;
+                                     return a.vertex < b.vertex;
+                                 });
+                return candidates;
+            }
+
+            // start, the search's lattice path, goal (without repeating a lattice end).
+            hvg::Path joinPath(const hvg::Point &start, const hvg::LatticePath &lattice, const hvg::Point &goal)
+            {
+                hvg::Path path;
+                path.reserve(lattice.size() + 2);
+                path.push_back(start);
+                for (const hvg::Vertex &v : lattice)
+                {
+                    const hvg::Point q = hvg::toPoint(v);
+                    if (q != path.back())
+                        path.push_back(q);
+                }
+                if (goal != path.back() || path.size() == 1)
+                    path.push_back(goal);
+                return path;
+            }
+
+            std::string joinNames(const std::vector<std::string> &names)
+            {
+                std::string out;
+                for (const std::string &n : names)
+                    out += (out.empty() ? "" : ",") + n;
+                return out;
+            }
+        }  // namespace
+
+        GridHVG::GridHVG(const base::SpaceInformationPtr &si, base::GridMapPtr map)
+            : base::Planner(si, "GridHVG"), givenMap_(std::move(map))
+        {
+            specs_.approximateSolutions = false;
+            specs_.optimizingPaths = false;
+            specs_.multithreaded = false;
+            specs_.recognizedGoal = base::GOAL_SAMPLEABLE_REGION;
+
+            declareParam<std::string>("search", this, &GridHVG::setSearch, &GridHVG::getSearch,
+                                      joinNames(hvg::searchNames()));
+            declareParam<double>("weight", this, &GridHVG::setWeight, &GridHVG::getWeight, "1.:0.5:10.");
+            declareParam<unsigned>("threads", this, &GridHVG::setThreads, &GridHVG::getThreads, "0:1:64");
+            declareParam<bool>("post_process", this, &GridHVG::setPostProcess, &GridHVG::getPostProcess, "0,1");
+        }
+
+        GridHVG::~GridHVG()
+        {
+            freeSolution();
+        }
+
+        void GridHVG::setSearch(const std::string &search)
+        {
+            const std::vector<std::string> names = hvg::searchNames();
+            if (std::find(names.begin(), names.end(), search) == names.end())
+                throw Exception("GridHVG: unknown search '" + search + "'; valid: " + joinNames(names));
+            if (search != search_)
+                searcher_.reset();
+            search_ = search;
+        }
+
+        void GridHVG::setWeight(double weight)
+        {
+            if (!(weight >= 1.0) || !std::isfinite(weight))
+                throw Exception("GridHVG: the weight must be a finite number >= 1, got " + std::to_string(weight));
+            if (weight != weight_)
+                searcher_.reset();
+            weight_ = weight;
+        }
+
+        void GridHVG::setThreads(unsigned threads)
+        {
+            if (threads != threads_)
+                engine_.reset();
+            threads_ = threads;
+        }
+
+        void GridHVG::freeSolution()
+        {
+            for (base::State *s : solution_)
+                si_->freeState(s);
+            solution_.clear();
+        }
+
+        void GridHVG::clear()
+        {
+            Planner::clear();
+            freeSolution();
+            lastGridLength_ = 0.0;
+            lastStats_ = hvg::HvgStats();
+        }
+
+        void GridHVG::setup()
+        {
+            Planner::setup();
+            if (!base::GridMap::isSupportedSpace(si_->getStateSpace().get()))
+                throw Exception("GridHVG: state space '" + si_->getStateSpace()->getName() +
+                                "' is neither RealVector (dimension >= 2) nor SE2");
+            base::GridMapPtr map = givenMap_;
+            if (!map)
+            {
+                auto checker = std::dynamic_pointer_cast<base::GridValidityChecker>(si_->getStateValidityChecker());
+                if (checker)
+                    map = checker->getGridMap();
+            }
+            if (!map)
+                throw Exception("GridHVG: no grid map: pass one to the constructor or use a GridValidityChecker");
+            if (map != map_)
+                searcher_.reset();
+            map_ = map;
+        }
+
+        base::PlannerStatus GridHVG::solve(const base::PlannerTerminationCondition &ptc)
+        {
+            checkValidity();
+            freeSolution();
+            pis_.restart();
+            const base::State *start = pis_.nextStart();
+            if (start == nullptr)
+            {
+                OMPL_ERROR("%s: there is no valid start state", getName().c_str());
+                return base::PlannerStatus::INVALID_START;
+            }
+            const base::State *goal = pis_.nextGoal(ptc);
+            if (goal == nullptr)
+            {
+                OMPL_ERROR("%s: there is no valid goal state", getName().c_str());
+                return base::PlannerStatus::INVALID_GOAL;
+            }
+
+            const base::StateSpace *space = si_->getStateSpace().get();
+            const hvg::Grid &grid = map_->getGrid();
+            const hvg::Point s = map_->cellPoint(space, start);
+            const hvg::Point g = map_->cellPoint(space, goal);
+            const std::vector<Candidate> startCandidates = latticeCandidates(grid, s);
+            const std::vector<Candidate> goalCandidates = latticeCandidates(grid, g);
+            if (startCandidates.empty())
+            {
+                OMPL_ERROR("%s: the start (%g, %g) touches no free cell of the grid", getName().c_str(), s.x, s.y);
+                return base::PlannerStatus::INVALID_START;
+            }
+            if (goalCandidates.empty())
+            {
+                OMPL_ERROR("%s: the goal (%g, %g) touches no free cell of the grid", getName().c_str(), g.x, g.y);
+                return base::PlannerStatus::INVALID_GOAL;
+            }
+            if (ptc)
+                return base::PlannerStatus::TIMEOUT;
+
+            // Phase 1: the grid search (not interruptible). All the corners of one free cell are
+            // mutually reachable, so the first candidates decide whether a path exists; later ones
+            // only matter if joining at a pinch corner bends the path from one wedge into the other.
+            if (!searcher_)
+                searcher_ = hvg::makeSearch(search_, grid, weight_);
+            hvg::Path gridPath;
+            bool found = false;
+            for (const Candidate &sc : startCandidates)
+            {
+                for (const Candidate &gc : goalCandidates)
+                {
+                    hvg::SearchResult result;
+                    try
+                    {
+                        result = searcher_->search(sc.vertex, gc.vertex);
+                    }
+                    catch (const hvg::Error &e)
+                    {
+                        OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+                        return base::PlannerStatus::ABORT;
+                    }
+                    if (!result.found)
+                    {
+                        OMPL_INFORM("%s: the start and the goal are not connected on the grid", getName().c_str());
+                        return base::PlannerStatus::ABORT;
+                    }
+                    hvg::Path candidate = joinPath(s, result.path, g);
+                    if (hvg::validatePath(grid, candidate).valid())
+                    {
+                        gridPath = std::move(candidate);
+                        lastStartVertex_ = sc.vertex;
+                        lastGoalVertex_ = gc.vertex;
+                        found = true;
+                        break;
+                    }
+                    if (ptc)
+                        break;
+                }
+                if (found || ptc)
+                    break;
+            }
+            if (!found && ptc)
+                return base::PlannerStatus::TIMEOUT;
+            if (!found)
+            {
+                OMPL_ERROR("%s: no valid way to join the start and goal to the grid path", getName().c_str());
+                return base::PlannerStatus::ABORT;
+            }
+            lastGridLength_ = hvg::pathLength(gridPath) * map_->getResolution();
+
+            // Phase 2: HVG, unless disabled or out of time.
+            hvg::Path finalPath = gridPath;
+            bool tautened = false;
+            if (postProcess_ && !ptc)
+            {
+                if (!engine_)
+                {
+                    hvg::HvgOptions options;
+                    options.threads = threads_;
+                    engine_ = std::make_unique<hvg::HvgEngine>(options);
+                }
+                try
+                {
+                    hvg::HvgResult result = engine_->run(grid, gridPath);
+                    lastStats_ = result.stats;
+                    if (result.path.size() >= 2)
+                    {
+                        finalPath = std::move(result.path);
+                        tautened = true;
+                    }
+                }
+                catch (const hvg::Error &e)
+                {
+                    OMPL_WARN("%s: HVG failed, returning the grid path: %s", getName().c_str(), e.what());
+                }
+            }
+            else if (postProcess_)
+                OMPL_INFORM("%s: out of time after the grid search; returning the grid path", getName().c_str());
+
+            // The solution, re-checked in the world frame (the ends are the exact start and goal).
+            auto path = std::make_shared<PathGeometric>(si_);
+            auto writePath = [&](const hvg::Path &points)
+            {
+                path->clear();
+                for (std::size_t i = 0; i < points.size(); ++i)
+                {
+                    base::State *state = si_->allocState();
+                    if (i + 1 == points.size())
+                        si_->copyState(state, goal);
+                    else
+                        si_->copyState(state, start);
+                    if (i != 0 && i + 1 != points.size())
+                        map_->setCellPoint(space, state, points[i]);
+                    path->getStates().push_back(state);
+                }
+                map_->assignYaw(space, *path);
+                return hvg::validatePath(grid, map_->cellPath(*path));
+            };
+            hvg::PathCheck check = writePath(finalPath);
+            if (!check.valid() && tautened)
+            {
+                OMPL_WARN("%s: the tautened path is invalid in the world frame (%s); returning the grid path",
+                          getName().c_str(), check.message.c_str());
+                check = writePath(gridPath);
+            }
+            if (!check.valid())
+            {
+                OMPL_ERROR("%s: the grid path is invalid in the world frame: %s", getName().c_str(),
+                           check.message.c_str());
+                return base::PlannerStatus::ABORT;
+            }
+            for (const base::State *state : path->getStates())
+                solution_.push_back(si_->cloneState(state));
+            pdef_->addSolutionPath(path, false, 0.0, getName());
+            return base::PlannerStatus::EXACT_SOLUTION;
+        }
+
+        void GridHVG::getPlannerData(base::PlannerData &data) const
+        {
+            Planner::getPlannerData(data);
+            if (solution_.empty())
+                return;
+            data.addStartVertex(base::PlannerDataVertex(solution_.front()));
+            for (std::size_t i = 1; i < solution_.size(); ++i)
+            {
+                const base::PlannerDataVertex from(solution_[i - 1]);
+                const base::PlannerDataVertex to(solution_[i]);
+                if (i + 1 == solution_.size())
+                    data.addGoalVertex(to);
+                data.addEdge(from, to);
+            }
+        }
+    }  // namespace geometric
+}  // namespace ompl

@@ -1,0 +1,196 @@
+/* hvg OMPL plugin: GridMap. */
+#include "hvg_ompl/GridMap.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace ompl
+{
+    namespace base
+    {
+        GridMap::GridMap(hvg::Grid grid, double originX, double originY, double resolution)
+            : grid_(std::move(grid)), originX_(originX), originY_(originY), resolution_(resolution)
+        {
+            if (!std::isfinite(resolution) || resolution <= 0.0)
+                throw Exception("GridMap: the resolution must be a positive finite number of metres per cell, got " +
+                                std::to_string(resolution));
+            if (!std::isfinite(originX) || !std::isfinite(originY))
+                throw Exception("GridMap: the origin must be finite");
+            if (grid_.empty())
+                throw Exception("GridMap: the grid is empty");
+        }
+
+        void GridMap::setSnapTolerance(double tolerance)
+        {
+            if (!(tolerance >= 0.0 && tolerance < 0.5))
+                throw Exception("GridMap: the snap tolerance must be in [0, 0.5) cells");
+            snapTolerance_ = tolerance;
+        }
+
+        double GridMap::toCellCoordinate(double w, double origin) const
+        {
+            const double c = (w - origin) / resolution_;
+            const double nearest = std::nearbyint(c);
+            return std::fabs(c - nearest) <= snapTolerance_ ? nearest : c;
+        }
+
+        hvg::Point GridMap::toCell(double x, double y) const
+        {
+            return {toCellCoordinate(x, originX_), toCellCoordinate(y, originY_)};
+        }
+
+        double GridMap::toWorldCoordinate(double c, double origin) const
+        {
+            // Look, among the doubles next to origin + c * r, for one that maps back to exactly c
+            // (the division is monotone, so a few steps towards c suffice when one exists).
+            const double first = origin + c * resolution_;
+            double w = first;
+            for (int step = 0; step < 8; ++step)
+            {
+                const double back = toCellCoordinate(w, origin);
+                if (back == c)
+                    return w;
+                w = std::nextafter(
+                    w, back < c ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity());
+            }
+            return first;
+        }
+
+        void GridMap::toWorld(const hvg::Point &p, double &x, double &y) const
+        {
+            x = toWorldCoordinate(p.x, originX_);
+            y = toWorldCoordinate(p.y, originY_);
+        }
+
+        bool GridMap::isSupportedSpace(const StateSpace *space)
+        {
+            if (space == nullptr)
+                return false;
+            if (space->getType() == STATE_SPACE_SE2)
+                return true;
+            return space->getType() == STATE_SPACE_REAL_VECTOR && space->getDimension() >= 2;
+        }
+
+        hvg::Point GridMap::cellPoint(const StateSpace *space, const State *state) const
+        {
+            if (space->getType() == STATE_SPACE_SE2)
+            {
+                const auto *s = state->as<SE2StateSpace::StateType>();
+                return toCell(s->getX(), s->getY());
+            }
+            if (space->getType() == STATE_SPACE_REAL_VECTOR && space->getDimension() >= 2)
+            {
+                const auto *s = state->as<RealVectorStateSpace::StateType>();
+                return toCell(s->values[0], s->values[1]);
+            }
+            throw Exception("GridMap: state space '" + space->getName() +
+                            "' is neither RealVector (dimension >= 2) nor SE2");
+        }
+
+        void GridMap::setCellPoint(const StateSpace *space, State *state, const hvg::Point &p) const
+        {
+            double x = 0.0;
+            double y = 0.0;
+            toWorld(p, x, y);
+            if (space->getType() == STATE_SPACE_SE2)
+            {
+                state->as<SE2StateSpace::StateType>()->setXY(x, y);
+                return;
+            }
+            if (space->getType() == STATE_SPACE_REAL_VECTOR && space->getDimension() >= 2)
+            {
+                auto *s = state->as<RealVectorStateSpace::StateType>();
+                s->values[0] = x;
+                s->values[1] = y;
+                return;
+            }
+            throw Exception("GridMap: state space '" + space->getName() +
+                            "' is neither RealVector (dimension >= 2) nor SE2");
+        }
+
+        std::vector<hvg::Point> GridMap::cellPath(const geometric::PathGeometric &path) const
+        {
+            const StateSpace *space = path.getSpaceInformation()->getStateSpace().get();
+            std::vector<hvg::Point> points;
+            points.reserve(path.getStateCount());
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                points.push_back(cellPoint(space, path.getState(static_cast<unsigned int>(i))));
+            return points;
+        }
+
+        double GridMap::planarLength(const geometric::PathGeometric &path) const
+        {
+            const std::vector<hvg::Point> points = cellPath(path);
+            return hvg::pathLength(points) * resolution_;
+        }
+
+        StateSpacePtr GridMap::makeRealVectorStateSpace() const
+        {
+            auto space = std::make_shared<RealVectorStateSpace>(2);
+            RealVectorBounds bounds(2);
+            bounds.setLow(0, originX_);
+            bounds.setHigh(0, originX_ + grid_.width() * resolution_);
+            bounds.setLow(1, originY_);
+            bounds.setHigh(1, originY_ + grid_.height() * resolution_);
+            space->setBounds(bounds);
+            return space;
+        }
+
+        StateSpacePtr GridMap::makeSE2StateSpace() const
+        {
+            auto space = std::make_shared<SE2StateSpace>();
+            RealVectorBounds bounds(2);
+            bounds.setLow(0, originX_);
+            bounds.setHigh(0, originX_ + grid_.width() * resolution_);
+            bounds.setLow(1, originY_);
+            bounds.setHigh(1, originY_ + grid_.height() * resolution_);
+            space->setBounds(bounds);
+            return space;
+        }
+
+        void GridMap::assignYaw(const StateSpace *space, geometric::PathGeometric &path) const
+        {
+            if (space->getType() != STATE_SPACE_SE2 || path.getStateCount() < 3)
+                return;
+            std::vector<State *> &states = path.getStates();
+            const std::size_t n = states.size();
+            if (yawMode_ == YAW_ALONG_SEGMENT)
+            {
+                for (std::size_t i = 1; i + 1 < n; ++i)
+                {
+                    auto *s = states[i]->as<SE2StateSpace::StateType>();
+                    const auto *t = states[i + 1]->as<SE2StateSpace::StateType>();
+                    const double dx = t->getX() - s->getX();
+                    const double dy = t->getY() - s->getY();
+                    if (dx != 0.0 || dy != 0.0)
+                        s->setYaw(std::atan2(dy, dx));
+                    else
+                        s->setYaw(states[i - 1]->as<SE2StateSpace::StateType>()->getYaw());
+                }
+                return;
+            }
+            // Arc-length interpolation of the yaw between the ends, the shorter way round.
+            const double yaw0 = states.front()->as<SE2StateSpace::StateType>()->getYaw();
+            const double yaw1 = states.back()->as<SE2StateSpace::StateType>()->getYaw();
+            const double turn = std::remainder(yaw1 - yaw0, 2.0 * M_PI);
+            std::vector<double> along(n, 0.0);
+            for (std::size_t i = 1; i < n; ++i)
+            {
+                const auto *a = states[i - 1]->as<SE2StateSpace::StateType>();
+                const auto *b = states[i]->as<SE2StateSpace::StateType>();
+                along[i] = along[i - 1] + std::hypot(b->getX() - a->getX(), b->getY() - a->getY());
+            }
+            const double total = along.back();
+            for (std::size_t i = 1; i + 1 < n; ++i)
+            {
+                const double f = total > 0.0 ? along[i] / total : static_cast<double>(i) / static_cast<double>(n - 1);
+                states[i]->as<SE2StateSpace::StateType>()->setYaw(std::remainder(yaw0 + f * turn, 2.0 * M_PI));
+            }
+        }
+    }  // namespace base
+}  // namespace ompl
