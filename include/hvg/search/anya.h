@@ -1,0 +1,77 @@
+// ANYA (Harabor, Grastien, Oz, Aksakalli, JAIR 2016): optimal any-angle search over intervals of
+// rows, online, without preprocessing, adapted to the project's rules (corner lattice, blocked
+// outside the map, no passing between blocked cells or through pinches). Interval endpoints are
+// exact rationals (slopes with integer numerator and denominator relative to the node's root);
+// every geometric decision is exact, only lengths are doubles. See docs/baselines.md.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "hvg/domain/grid.h"
+#include "hvg/geometry/point.h"
+#include "hvg/search/grid_search.h"
+
+namespace hvg {
+
+/// ANYA. Returns a Euclidean-shortest valid path (its turning points, start to goal). Memory per
+/// lattice vertex is sized once per grid and reused across queries.
+class Anya : public GridSearch {
+ public:
+  /// Throws hvg::Error if the grid is too large to index (more than 2^31 vertices).
+  explicit Anya(const Grid& grid);
+
+  SearchResult search(const Vertex& start, const Vertex& goal) override;
+  const char* name() const override { return "anya"; }
+
+  /// An exact rational n / d with d > 0: the x offset from the root per row of travel.
+  struct Slope {
+    int64_t n = 0;
+    int64_t d = 1;
+  };
+
+ private:
+  struct Node {
+    Vertex root;
+    double g = 0.0;       // length from the start to root
+    int32_t parent = -1;  // the node whose expansion created this node's root (-1: the start)
+    int32_t row = 0;
+    int8_t dir = 0;     // +1 / -1: a cone going up / down; 0: a flat interval on the root's row
+    bool goal = false;  // the goal node (interval holds the goal)
+    bool loClosed = true;
+    bool hiClosed = true;
+    Slope lo, hi;     // cone: x = root.x + slope * |row - root.y|
+    int32_t xlo = 0;  // flat: [xlo, xhi]
+    int32_t xhi = 0;
+  };
+  struct Entry {
+    double f;
+    double g;
+    uint32_t node;
+  };
+
+  void expandCone(uint32_t m);
+  void expandFlat(uint32_t m);
+  // A new root c reached from node m's root: false if pruned.
+  bool acceptRoot(const Vertex& c, double g, const Vertex& from);
+  void addCone(const Vertex& root, double g, int32_t parent, int32_t row, int dir, Slope lo,
+               bool loClosed, Slope hi, bool hiClosed);
+  void addFlat(const Vertex& root, double g, int32_t parent, int32_t xlo, int32_t xhi);
+  void pushNode(const Node& n, double h);
+  double heuristic(const Node& n) const;
+  int32_t flatEnd(const Vertex& from, int step) const;
+  void turnFromFlatCorner(uint32_t m, const Vertex& root, double rootG, const Vertex& c, int step);
+
+  const Grid& grid_;
+  Vertex goal_;
+  std::vector<Node> nodes_;
+  std::vector<Entry> heap_;
+  // Root history (best g per lattice vertex), reused through generation stamps.
+  std::vector<double> bestG_;
+  std::vector<uint32_t> bestFrom_;
+  std::vector<uint32_t> stamp_;
+  uint32_t generation_ = 0;
+  size_t generated_ = 0;
+};
+
+}  // namespace hvg
