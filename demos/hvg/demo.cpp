@@ -14,9 +14,9 @@ namespace {
 
 struct DemoArgs {
   std::string map = std::string(HVG_DATA_DIR) + "/Berlin_0_256.map";
-  // A long query of Berlin_0_256.map.scen (bucket 92): across the city, many turns.
-  std::string start = "3,42";
-  std::string goal = "250,249";
+  // Query 856 of Berlin_0_256.map.scen (bucket 85): across the city, 22 turns after HVG.
+  std::string start = "41,156";
+  std::string goal = "252,233";
   std::string out = ".";
   unsigned threads = 0;
 };
@@ -77,8 +77,8 @@ void addDemoCommand(CLI::App& app, Action* action) {
       "demo", "A* + HVG on the bundled Berlin street map; writes hvg-demo.png and hvg-demo.svg.");
   sub->add_option("--out", args->out, "Folder for the pictures (default: the current folder)");
   sub->add_option("--map", args->map, "Another map (default: the bundled Berlin_0_256.map)");
-  sub->add_option("--start", args->start, "Start lattice point X,Y (default 3,42)");
-  sub->add_option("--goal", args->goal, "Goal lattice point X,Y (default 250,249)");
+  sub->add_option("--start", args->start, "Start lattice point X,Y (default 41,156)");
+  sub->add_option("--goal", args->goal, "Goal lattice point X,Y (default 252,233)");
   sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)");
   sub->callback([args, action] { *action = [args] { return runDemo(*args); }; });
 }

@@ -25,13 +25,15 @@ const Rgb kBackground{0.95, 0.95, 0.95};
 const Rgb kFree{1.0, 1.0, 1.0};
 const Rgb kBlocked{0.27, 0.27, 0.29};
 const Rgb kScan{0.45, 0.72, 0.95};
-const Rgb kEdge{0.35, 0.35, 0.40};
+const Rgb kEdge{0.45, 0.35, 0.60};
 const Rgb kHorizontal{0.85, 0.10, 0.55};   // V_h: magenta discs
 const Rgb kVertical{0.05, 0.62, 0.55};     // V_v: teal diamonds
 const Rgb kGraphVertex{0.10, 0.10, 0.10};  // V_HVG: dark rings
 const Rgb kStart{0.10, 0.70, 0.20};
 const Rgb kGoal{0.90, 0.15, 0.15};
 const Rgb kText{0.10, 0.10, 0.10};
+constexpr double kScanAlpha = 0.55;
+constexpr double kEdgeAlpha = 0.25;
 
 // Where things go on the canvas.
 struct Layout {
@@ -84,15 +86,16 @@ std::vector<LegendEntry> legendEntries(const Drawing& d) {
       out.push_back({Swatch::kLine, layer.color, layer.width, 1.0, layer.label});
   if (d.graph != nullptr) {
     const HvgGraph& g = *d.graph;
-    out.push_back({Swatch::kThinAlpha, kScan, 0.8, 0.9, formatCount("scans: ", g.scans.size())});
+    out.push_back(
+        {Swatch::kThinAlpha, kScan, 0.8, kScanAlpha, formatCount("scans: ", g.scans.size())});
     out.push_back({Swatch::kDisc, kHorizontal, 1.0, 1.0,
                    formatCount("V_h (horizontal scans' corners): ", g.horizontal.size())});
     out.push_back({Swatch::kDiamond, kVertical, 1.0, 1.0,
                    formatCount("V_v (vertical scans' corners): ", g.vertical.size())});
     out.push_back({Swatch::kRing, kGraphVertex, 1.0, 1.0,
                    formatCount("V_HVG (graph vertices, s and g included): ", g.vertices.size())});
-    out.push_back(
-        {Swatch::kThinAlpha, kEdge, 0.8, 0.35, formatCount("HVG edges: ", g.edges.size())});
+    out.push_back({Swatch::kThinAlpha, kEdge, 0.8, 2 * kEdgeAlpha,
+                   formatCount("HVG edges: ", g.edges.size())});
   }
   auto point = [](const Point& p) {
     char buf[96];
@@ -112,7 +115,7 @@ Layout computeLayout(const Drawing& d, const std::vector<LegendEntry>& legend,
   l.cell = cellPixels(grid.width(), grid.height(), options);
   l.mapWidth = static_cast<double>(grid.width()) * l.cell;
   l.mapHeight = static_cast<double>(grid.height()) * l.cell;
-  l.unit = std::clamp(l.cell * 0.2, 1.0, 3.0);
+  l.unit = std::clamp(l.cell * 0.3, 1.0, 3.0);
 
   // Measure the text on a scratch surface so that the canvas is wide enough for the legend.
   SurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 8, 8));
@@ -228,8 +231,8 @@ void drawGraph(cairo_t* cr, const HvgGraph& g, const Layout& l, const DrawOption
       cairo_move_to(cr, px(l, g.vertices[a].x), py(l, g.vertices[a].y));
       cairo_line_to(cr, px(l, g.vertices[b].x), py(l, g.vertices[b].y));
     }
-    setColor(cr, kEdge, 0.35);
-    cairo_set_line_width(cr, 0.8 * l.unit);
+    setColor(cr, kEdge, kEdgeAlpha);
+    cairo_set_line_width(cr, 0.5 * l.unit);
     cairo_stroke(cr);
   }
   if (options.showScans && !g.scans.empty()) {
@@ -237,21 +240,21 @@ void drawGraph(cairo_t* cr, const HvgGraph& g, const Layout& l, const DrawOption
       cairo_move_to(cr, px(l, a.x), py(l, a.y));
       cairo_line_to(cr, px(l, b.x), py(l, b.y));
     }
-    setColor(cr, kScan, 0.9);
-    cairo_set_line_width(cr, 0.8 * l.unit);
+    setColor(cr, kScan, kScanAlpha);
+    cairo_set_line_width(cr, 0.5 * l.unit);
     cairo_stroke(cr);
   }
 }
 
 void drawCorners(cairo_t* cr, const HvgGraph& g, const Layout& l) {
-  const double small = std::clamp(l.cell * 0.28, 1.5, 6.0);
+  const double small = std::clamp(l.cell * 0.45, 2.0, 7.0);
   for (const Vertex& v : g.vertical) diamond(cr, px(l, v.x), py(l, v.y), small * 1.35);
   setColor(cr, kVertical);
   cairo_fill(cr);
   for (const Vertex& v : g.horizontal) disc(cr, px(l, v.x), py(l, v.y), small * 0.8);
   setColor(cr, kHorizontal);
   cairo_fill(cr);
-  const double big = std::clamp(l.cell * 0.5, 3.0, 10.0);
+  const double big = std::clamp(l.cell * 0.75, 3.5, 12.0);
   for (const Point& p : g.vertices) disc(cr, px(l, p.x), py(l, p.y), big);
   setColor(cr, kGraphVertex);
   cairo_set_line_width(cr, std::max(1.0, 0.6 * l.unit));
@@ -325,7 +328,7 @@ void drawAll(cairo_t* cr, const Drawing& d, const std::vector<LegendEntry>& lege
   }
   if (d.graph != nullptr && options.showCorners) drawCorners(cr, *d.graph, l);
 
-  const double endRadius = std::clamp(l.cell * 0.7, 4.0, 12.0);
+  const double endRadius = std::clamp(l.cell * 1.2, 6.0, 14.0);
   auto mark = [&](const Point& p, const Rgb& c) {
     disc(cr, px(l, p.x), py(l, p.y), endRadius);
     setColor(cr, c);
