@@ -1,0 +1,7 @@
+# The property suite: random maps, random paths, oracle inequalities. Label "property";
+# HVG_SOAK=N runs N instances instead of the default.
+add_library(hvg_property_support STATIC path_gen.cpp)
+target_include_directories(hvg_property_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hvg_property_support PUBLIC hvg_exact hvg::hvg)
+hvg_warnings(hvg_property_support)
+hvg_exact_tests(${CMAKE_CURRENT_SOURCE_DIR} property hvg_property_support hvg_exact hvg_test_support)
