@@ -1,0 +1,142 @@
+// Mean time per query of A*, weighted A* (w = 3) and JPS on the street 512 maps and the
+// random512-40-* maps of the shared benchmark folder. Each benchmark is one pass over a fixed
+// deterministic subset: every HVG_BENCH_STRIDE-th query (default 20) of every scenario, start and
+// goal at the lattice vertex (x, y) of the scenario cell. After the runs a CSV summary with the
+// JPS / A* time ratio of this run goes to stdout.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hvg/io/movingai.h"
+#include "hvg/search/planners.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MapQueries {
+  hvg::Grid grid;
+  std::vector<std::pair<hvg::Vertex, hvg::Vertex>> queries;
+};
+
+struct MapSet {
+  std::string name;
+  std::vector<MapQueries> maps;
+  size_t queryCount() const {
+    size_t n = 0;
+    for (const MapQueries& m : maps) n += m.queries.size();
+    return n;
+  }
+};
+
+struct Totals {
+  std::string set;
+  std::string search;
+  double seconds = 0.0;
+  size_t queries = 0;
+  size_t expanded = 0;
+  double length = 0.0;
+};
+
+MapSet loadSet(const std::string& name, const fs::path& folder, const std::string& prefix,
+               size_t stride) {
+  MapSet set{name, {}};
+  if (!fs::is_directory(folder)) return set;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string f = e.path().filename().string();
+    if (e.path().extension() == ".map" && f.rfind(prefix, 0) == 0) files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    MapQueries m{hvg::readMovingAiMap(f.string()), {}};
+    const auto scen = hvg::readScenario(f.string() + ".scen");
+    hvg::checkScenario(scen, m.grid, f.string() + ".scen");
+    for (size_t i = 0; i < scen.size(); i += stride)
+      m.queries.push_back({{scen[i].startX, scen[i].startY}, {scen[i].goalX, scen[i].goalY}});
+    set.maps.push_back(std::move(m));
+  }
+  return set;
+}
+
+void runPass(benchmark::State& state, const MapSet& set, const std::string& search, Totals& t) {
+  // Search objects are built once per map outside the timed region (their memory is reused).
+  std::vector<std::unique_ptr<hvg::GridSearch>> searches;
+  for (const MapQueries& m : set.maps) searches.push_back(hvg::makeSearch(search, m.grid, 3.0));
+  for (auto _ : state) {
+    t = Totals{set.name, search, 0.0, 0, 0, 0.0};
+    for (size_t k = 0; k < set.maps.size(); ++k)
+      for (const auto& [s, g] : set.maps[k].queries) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const hvg::SearchResult r = searches[k]->search(s, g);
+        const auto t1 = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(r.length);
+        t.seconds += std::chrono::duration<double>(t1 - t0).count();
+        ++t.queries;
+        t.expanded += r.expanded;
+        t.length += r.length;
+      }
+  }
+  state.counters["queries"] = static_cast<double>(t.queries);
+  state.counters["us_per_query"] = 1e6 * t.seconds / static_cast<double>(t.queries);
+  state.counters["expanded_per_query"] =
+      static_cast<double>(t.expanded) / static_cast<double>(t.queries);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  size_t stride = 20;
+  if (const char* env = std::getenv("HVG_BENCH_STRIDE")) stride = std::max(1, std::atoi(env));
+  const fs::path maps = HVG_SHARED_MAPS_DIR;
+  std::vector<MapSet> sets;
+  sets.push_back(loadSet("street512", maps / "street" / "512", "", stride));
+  sets.push_back(loadSet("random512-40", maps / "random", "random512-40-", stride));
+  sets.erase(
+      std::remove_if(sets.begin(), sets.end(), [](const MapSet& s) { return s.maps.empty(); }),
+      sets.end());
+  if (sets.empty()) {
+    std::fprintf(stderr, "search_bench: no maps under %s\n", maps.string().c_str());
+    return 1;
+  }
+  const std::vector<std::string> searches = {"astar", "wastar", "jps"};
+  std::vector<Totals> totals(sets.size() * searches.size());
+  for (size_t i = 0; i < sets.size(); ++i)
+    for (size_t j = 0; j < searches.size(); ++j) {
+      Totals& t = totals[i * searches.size() + j];
+      const MapSet& set = sets[i];
+      const std::string search = searches[j];
+      benchmark::RegisterBenchmark(
+          (set.name + "/" + search).c_str(),
+          [&set, search, &t](benchmark::State& state) { runPass(state, set, search, t); })
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+    }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+
+  std::printf(
+      "set,search,queries,stride,us_per_query,expanded_per_query,mean_length,"
+      "time_ratio_vs_astar\n");
+  for (size_t i = 0; i < sets.size(); ++i) {
+    const Totals& astar = totals[i * searches.size()];
+    for (size_t j = 0; j < searches.size(); ++j) {
+      const Totals& t = totals[i * searches.size() + j];
+      if (t.queries == 0) continue;
+      const double q = static_cast<double>(t.queries);
+      std::printf("%s,%s,%zu,%zu,%.2f,%.1f,%.4f,%.4f\n", t.set.c_str(), t.search.c_str(), t.queries,
+                  stride, 1e6 * t.seconds / q, static_cast<double>(t.expanded) / q, t.length / q,
+                  astar.queries ? t.seconds / astar.seconds : 0.0);
+    }
+  }
+  return 0;
+}
