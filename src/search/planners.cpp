@@ -1,7 +1,9 @@
 #include "hvg/search/planners.h"
 
+#include "hvg/search/anya.h"
 #include "hvg/search/astar.h"
 #include "hvg/search/jps.h"
+#include "hvg/search/theta_star.h"
 #include "hvg/util/error.h"
 
 namespace hvg {
@@ -27,6 +29,15 @@ const std::vector<SearchEntry>& registry() {
       {"jps",
        [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
          return std::make_unique<JumpPointSearch>(g);
+       }},
+      {"theta", [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
+         return std::make_unique<ThetaStar>(g);
+       }},
+      {"lazytheta", [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
+         return std::make_unique<LazyThetaStar>(g);
+       }},
+      {"anya", [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
+         return std::make_unique<Anya>(g);
        }},
   };
   return entries;
