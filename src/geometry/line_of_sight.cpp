@@ -6,6 +6,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -156,8 +157,12 @@ SegmentCheck check(const Grid& grid, T ax, T ay, T bx, T by) {
     const bool first = outside(ax, ay);
     SegmentCheck c;
     c.rule = SegmentRule::kCrossesBlockedCell;
-    c.x = static_cast<int>(floorOf(first ? ax : bx));
-    c.y = static_cast<int>(floorOf(first ? ay : by));
+    // Clamped so that a far-away double (1e300) converts without overflow.
+    const auto cell = [](T v) {
+      return static_cast<int>(floorOf(std::clamp<T>(v, T(-1000000000), T(1000000000))));
+    };
+    c.x = cell(first ? ax : bx);
+    c.y = cell(first ? ay : by);
     return c;
   }
   const T dx = bx > ax ? bx - ax : ax - bx;
