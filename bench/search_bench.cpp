@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -36,10 +37,18 @@ struct MapSet {
   }
 };
 
+// CPU time of this thread: the machine is shared, so wall-clock time per query is noisy.
+double threadSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Totals {
   std::string set;
   std::string search;
-  double seconds = 0.0;
+  double seconds = 0.0;      // thread CPU time
+  double wallSeconds = 0.0;  // wall-clock time
   size_t queries = 0;
   size_t expanded = 0;
   double length = 0.0;
@@ -71,21 +80,25 @@ void runPass(benchmark::State& state, const MapSet& set, const std::string& sear
   std::vector<std::unique_ptr<hvg::GridSearch>> searches;
   for (const MapQueries& m : set.maps) searches.push_back(hvg::makeSearch(search, m.grid, 3.0));
   for (auto _ : state) {
-    t = Totals{set.name, search, 0.0, 0, 0, 0.0};
+    t = Totals{set.name, search, 0.0, 0.0, 0, 0, 0.0};
     for (size_t k = 0; k < set.maps.size(); ++k)
       for (const auto& [s, g] : set.maps[k].queries) {
-        const auto t0 = std::chrono::steady_clock::now();
+        const auto w0 = std::chrono::steady_clock::now();
+        const double c0 = threadSeconds();
         const hvg::SearchResult r = searches[k]->search(s, g);
-        const auto t1 = std::chrono::steady_clock::now();
+        const double c1 = threadSeconds();
+        const auto w1 = std::chrono::steady_clock::now();
         benchmark::DoNotOptimize(r.length);
-        t.seconds += std::chrono::duration<double>(t1 - t0).count();
+        t.seconds += c1 - c0;
+        t.wallSeconds += std::chrono::duration<double>(w1 - w0).count();
         ++t.queries;
         t.expanded += r.expanded;
         t.length += r.length;
       }
   }
   state.counters["queries"] = static_cast<double>(t.queries);
-  state.counters["us_per_query"] = 1e6 * t.seconds / static_cast<double>(t.queries);
+  state.counters["cpu_us_per_query"] = 1e6 * t.seconds / static_cast<double>(t.queries);
+  state.counters["wall_us_per_query"] = 1e6 * t.wallSeconds / static_cast<double>(t.queries);
   state.counters["expanded_per_query"] =
       static_cast<double>(t.expanded) / static_cast<double>(t.queries);
 }
@@ -125,17 +138,19 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
 
   std::printf(
-      "set,search,queries,stride,us_per_query,expanded_per_query,mean_length,"
-      "time_ratio_vs_astar\n");
+      "set,search,queries,stride,cpu_us_per_query,wall_us_per_query,expanded_per_query,"
+      "mean_length,cpu_time_ratio_vs_astar,speedup_over_astar\n");
   for (size_t i = 0; i < sets.size(); ++i) {
     const Totals& astar = totals[i * searches.size()];
     for (size_t j = 0; j < searches.size(); ++j) {
       const Totals& t = totals[i * searches.size() + j];
       if (t.queries == 0) continue;
       const double q = static_cast<double>(t.queries);
-      std::printf("%s,%s,%zu,%zu,%.2f,%.1f,%.4f,%.4f\n", t.set.c_str(), t.search.c_str(), t.queries,
-                  stride, 1e6 * t.seconds / q, static_cast<double>(t.expanded) / q, t.length / q,
-                  astar.queries ? t.seconds / astar.seconds : 0.0);
+      std::printf("%s,%s,%zu,%zu,%.2f,%.2f,%.1f,%.4f,%.4f,%.2f\n", t.set.c_str(), t.search.c_str(),
+                  t.queries, stride, 1e6 * t.seconds / q, 1e6 * t.wallSeconds / q,
+                  static_cast<double>(t.expanded) / q, t.length / q,
+                  astar.queries ? t.seconds / astar.seconds : 0.0,
+                  astar.queries && t.seconds > 0 ? astar.seconds / t.seconds : 0.0);
     }
   }
   return 0;

@@ -104,12 +104,12 @@ void AStar::nextGeneration() {
 
 bool AStar::before(const Entry& a, const Entry& b) const {
   if (weight_ == 1.0) {
-    const int c = compareOctile({a.fs, a.fd}, {b.fs, b.fd});
+    const int c = compareOctileFiltered(a.f, b.f, {a.fs, a.fd}, {b.fs, b.fd});
     if (c != 0) return c < 0;
   } else if (a.f != b.f) {
     return a.f < b.f;
   }
-  const int c = compareOctile({a.gs, a.gd}, {b.gs, b.gd});
+  const int c = compareOctileFiltered(a.g, b.g, {a.gs, a.gd}, {b.gs, b.gd});
   if (c != 0) return c > 0;  // larger g first
   return a.node < b.node;
 }
@@ -129,6 +129,8 @@ SearchResult AStar::search(const Vertex& start, const Vertex& goal) {
   const uint32_t vcount = tables_.vertexCount();
   const uint32_t row = static_cast<uint32_t>(tables_.width + 1);
   const auto heuristic = [&](int x, int y) { return octileDistance(Vertex{x, y}, goal); };
+  int64_t offset[8];
+  for (int d = 0; d < 8; ++d) offset[d] = kDirX[d] + static_cast<int64_t>(kDirY[d]) * row;
   const auto cmp = [this](const Entry& a, const Entry& b) { return before(b, a); };
   heap_.clear();
 
@@ -137,7 +139,8 @@ SearchResult AStar::search(const Vertex& start, const Vertex& goal) {
     Entry e;
     e.fs = gs + static_cast<int32_t>(h.straight);
     e.fd = gd + static_cast<int32_t>(h.diagonal);
-    e.f = (gs + gd * kSqrt2) + weight_ * h.value();
+    e.g = gs + gd * kSqrt2;
+    e.f = weight_ == 1.0 ? e.fs + e.fd * kSqrt2 : e.g + weight_ * h.value();
     e.gs = gs;
     e.gd = gd;
     e.node = node;
@@ -179,7 +182,7 @@ SearchResult AStar::search(const Vertex& start, const Vertex& goal) {
     const uint32_t pv = parent >= vcount ? parent - vcount : parent;
     const bool isStart = parent == top.node;
     int arrived = -1;
-    if (!isStart) {
+    if (pinch && !isStart) {
       const int px = static_cast<int>(pv % row);
       const int py = static_cast<int>(pv / row);
       for (int d = 0; d < 8; ++d)
@@ -195,7 +198,7 @@ SearchResult AStar::search(const Vertex& start, const Vertex& goal) {
       }
       const int nx = x + kDirX[d];
       const int ny = y + kDirY[d];
-      const uint32_t u = tables_.index(nx, ny);
+      const uint32_t u = v + static_cast<uint32_t>(offset[d]);
       const uint8_t um = tables_.mask[u];
       uint32_t id = u;
       if (isPinchMask(um) && arrivalWedge(um, d) == 1) id += vcount;

@@ -9,6 +9,8 @@ namespace hvg {
 
 namespace {
 
+constexpr double kSqrt2 = 1.41421356237309504880;
+
 using search_detail::isPinchMask;
 using search_detail::turnAllowed;
 
@@ -173,9 +175,9 @@ SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal) {
   const uint32_t vcount = tables_.vertexCount();
   const uint32_t row = static_cast<uint32_t>(tables_.width + 1);
   const auto before = [](const Entry& a, const Entry& b) {
-    const int c = compareOctile({a.fs, a.fd}, {b.fs, b.fd});
+    const int c = compareOctileFiltered(a.f, b.f, {a.fs, a.fd}, {b.fs, b.fd});
     if (c != 0) return c < 0;
-    const int cg = compareOctile({a.gs, a.gd}, {b.gs, b.gd});
+    const int cg = compareOctileFiltered(a.g, b.g, {a.gs, a.gd}, {b.gs, b.gd});
     if (cg != 0) return cg > 0;
     return a.node < b.node;
   };
@@ -183,8 +185,9 @@ SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal) {
   heap_.clear();
   const auto push = [&](uint32_t node, int32_t gs, int32_t gd, int x, int y) {
     const OctileLength h = octileDistance(Vertex{x, y}, goal);
-    heap_.push_back(Entry{gs + static_cast<int32_t>(h.straight),
-                          gd + static_cast<int32_t>(h.diagonal), gs, gd, node});
+    const int32_t fs = gs + static_cast<int32_t>(h.straight);
+    const int32_t fd = gd + static_cast<int32_t>(h.diagonal);
+    heap_.push_back(Entry{fs + fd * kSqrt2, gs + gd * kSqrt2, fs, fd, gs, gd, node});
     std::push_heap(heap_.begin(), heap_.end(), cmp);
     ++result.generated;
   };

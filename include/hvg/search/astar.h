@@ -27,6 +27,16 @@ int compareOctile(const OctileLength& a, const OctileLength& b);
 /// The octile distance between two lattice vertices.
 OctileLength octileDistance(const Vertex& a, const Vertex& b);
 
+/// compareOctile(ea, eb) where a and b are ea.value() and eb.value() (non-negative): decided on
+/// the doubles when they differ by more than their rounding error can explain, exactly otherwise.
+inline int compareOctileFiltered(double a, double b, const OctileLength& ea,
+                                 const OctileLength& eb) {
+  const double tolerance = 1e-12 * (a + b);  // rounding error is below 1e-15 * (a + b)
+  if (a - b > tolerance) return 1;
+  if (b - a > tolerance) return -1;
+  return compareOctile(ea, eb);
+}
+
 namespace search_detail {
 
 /// Per-vertex facts the lattice searches read on every move: the vertex mask
@@ -81,10 +91,11 @@ class AStar : public GridSearch {
     uint32_t stamp = 0;  // 2 * generation (open) or 2 * generation + 1 (closed)
   };
   struct Entry {
-    double f;    // f for weighted A* (unused order key when weight is 1)
-    int32_t fs;  // exact f (weight 1): straight part
-    int32_t fd;  //                     diagonal part
-    int32_t gs;
+    double f;    // g + weight * h
+    double g;
+    int32_t fs;  // exact f when the weight is 1: straight part
+    int32_t fd;  //                               diagonal part
+    int32_t gs;  // exact g
     int32_t gd;
     uint32_t node;
   };

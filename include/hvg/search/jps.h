@@ -35,6 +35,8 @@ class JumpPointSearch : public GridSearch {
     uint8_t dir = 0;     // direction the node was entered by; kStartAll / kStartWedge0/1 at start
   };
   struct Entry {
+    double f;
+    double g;
     int32_t fs;
     int32_t fd;
     int32_t gs;
