@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <sstream>
@@ -19,24 +20,16 @@ namespace {
 constexpr int kMaxSide = 1 << 20;  // Grid's limit
 
 std::string readWholeFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ParseError(path, 0, "cannot open file: it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
+  // Read in chunks: works for pipes and devices too, without trusting tellg().
   std::string text;
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size > 0) {
-    text.resize(static_cast<size_t>(size));
-    in.seekg(0, std::ios::beg);
-    in.read(text.data(), size);
-    if (in.gcount() != size) throw ParseError(path, 0, "cannot read file");
-  } else {
-    // Not seekable (a pipe): read it as a stream.
-    in.clear();
-    in.seekg(0, std::ios::beg);
-    std::ostringstream s;
-    s << in.rdbuf();
-    text = s.str();
-  }
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
+    text.append(buffer, static_cast<size_t>(in.gcount()));
   if (in.bad()) throw ParseError(path, 0, "cannot read file");
   return text;
 }

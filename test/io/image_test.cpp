@@ -362,6 +362,7 @@ void expectParseError(const std::string& file, const std::vector<std::string>& n
 
 TEST_F(ImageTest, ErrorCannotOpen) {
   expectParseError(path("missing.png"), {"cannot open"}, 0);
+  expectParseError(dir_.string(), {"cannot open", "directory"}, 0);
   // readMap of a missing .map goes to the MovingAI reader, with the same kind of error.
   EXPECT_THROW(readMap(path("missing.map")), ParseError);
   EXPECT_THROW(readMap(path("missing.png")), ParseError);

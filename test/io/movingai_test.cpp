@@ -124,6 +124,7 @@ void expectMapError(const std::string& file, int line, const std::vector<std::st
 
 TEST_F(MovingAiTest, MapErrors) {
   expectMapError(path("missing.map"), 0, {"cannot open"});
+  expectMapError(dir_.string(), 0, {"cannot open", "directory"});
   expectMapError(write("empty.map", ""), 0, {"empty file"});
   expectMapError(write("blank.map", "\n \n"), 0, {"empty file"});
   expectMapError(write("type.map", "kind octile\nheight 1\nwidth 1\nmap\n.\n"), 1, {"type octile"});
@@ -215,6 +216,7 @@ void expectScenError(const std::string& file, int line, const std::vector<std::s
 
 TEST_F(MovingAiTest, ScenarioErrors) {
   expectScenError(path("missing.scen"), 0, {"cannot open"});
+  expectScenError(dir_.string(), 0, {"directory"});
   expectScenError(write("empty.scen", ""), 0, {"empty scenario"});
   expectScenError(write("hdr.scen", "1\ta.map\t4\t3\t0\t0\t3\t2\t3.8\n"), 1, {"version 1"});
   expectScenError(write("ver.scen", "version 2\n"), 1, {"unsupported", "'2'"});
