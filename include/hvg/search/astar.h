@@ -73,7 +73,8 @@ void checkEndpoint(const Grid& grid, const Vertex& v, const char* which, const c
 /// A* (weight 1) or weighted A* (weight > 1) on the corner lattice. Nodes are lattice vertices,
 /// and a pinch vertex is two nodes (one per free wedge). f = g + weight * h with the octile
 /// heuristic; ties prefer larger g, then the smaller node index. Memory is sized once per grid
-/// and reused (generation counters), so repeated queries on one map allocate nothing.
+/// and reused (generation counters), so repeated queries on one map allocate nothing. The grid
+/// must outlive the search and not change while it is used.
 class AStar : public GridSearch {
  public:
   /// Throws hvg::Error if weight < 1 (or not finite) or the grid is too large to index.

@@ -17,7 +17,7 @@ namespace hvg {
 
 /// Optimal octile paths (the same lengths as AStar with weight 1), found by expanding jump points
 /// only. The returned path lists every lattice vertex, start to goal (each step one allowed move).
-/// expanded and generated count jump points.
+/// expanded and generated count jump points. The grid must outlive the search and not change.
 class JumpPointSearch : public GridSearch {
  public:
   /// Throws hvg::Error if the grid is too large to index.
