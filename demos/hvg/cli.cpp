@@ -62,7 +62,7 @@ void checkQueryPoint(const Grid& grid, const Vertex& v, const std::string& optio
     throw UsageError(where + " is outside the map: lattice points run from 0,0 to " +
                      std::to_string(grid.width()) + "," + std::to_string(grid.height()));
   if (!grid.inFreeClosure(toPoint(v)))
-    throw UsageError(where + " touches no free cell (all four cells around it are blocked)");
+    throw UsageError(where + " touches no free cell (the cells around it are blocked or outside the map)");
 }
 
 std::vector<std::string> plannerNames() {

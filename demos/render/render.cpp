@@ -20,6 +20,9 @@ constexpr double kLineHeight = 20.0;
 constexpr double kSwatch = 28.0;
 constexpr double kMinCanvasWidth = 640.0;
 constexpr int kMaxSurfaceSide = 32000;  // cairo's image surfaces stop at 32767 px
+// Beyond this many rectangles an SVG map is embedded as an image instead (a 2000 x 2000 random
+// map would take 40 MB as rectangles).
+constexpr size_t kMaxVectorRuns = 40000;
 
 const Rgb kBackground{0.95, 0.95, 0.95};
 const Rgb kFree{1.0, 1.0, 1.0};
@@ -148,12 +151,22 @@ Layout computeLayout(const Drawing& d, const std::vector<LegendEntry>& legend,
   return l;
 }
 
+void checkSurface(cairo_surface_t* surface) {
+  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
+    throw Error(std::string("cannot draw: ") +
+                cairo_status_to_string(cairo_surface_status(surface)));
+}
+
 double px(const Layout& l, double x) { return l.originX + x * l.cell; }
 double py(const Layout& l, double y) { return l.originY + y * l.cell; }
 
-// The map as a one-pixel-per-cell image scaled up without smoothing (fast, crisp; for PNG).
-void drawMapRaster(cairo_t* cr, const Grid& grid, const Layout& l) {
-  SurfacePtr img(cairo_image_surface_create(CAIRO_FORMAT_RGB24, grid.width(), grid.height()));
+// The map as an image of `scale` pixels per cell, shown `l.cell / scale` times larger without
+// smoothing. PNG: one pixel per cell, scaled by cairo. SVG (which cannot ask viewers not to
+// smooth): the image at the picture's resolution.
+void drawMapRaster(cairo_t* cr, const Grid& grid, const Layout& l, int scale) {
+  SurfacePtr img(
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, grid.width() * scale, grid.height() * scale));
+  checkSurface(img.get());
   cairo_surface_flush(img.get());
   unsigned char* data = cairo_image_surface_get_data(img.get());
   const int stride = cairo_image_surface_get_stride(img.get());
@@ -164,19 +177,29 @@ void drawMapRaster(cairo_t* cr, const Grid& grid, const Layout& l) {
   };
   const uint32_t freePx = pack(kFree);
   const uint32_t blockedPx = pack(kBlocked);
-  for (int y = 0; y < grid.height(); ++y) {
+  for (int y = 0; y < grid.height() * scale; ++y) {
     auto* row = reinterpret_cast<uint32_t*>(data + static_cast<ptrdiff_t>(y) * stride);
-    for (int x = 0; x < grid.width(); ++x) row[x] = grid.blocked(x, y) ? blockedPx : freePx;
+    for (int x = 0; x < grid.width() * scale; ++x)
+      row[x] = grid.blocked(x / scale, y / scale) ? blockedPx : freePx;
   }
   cairo_surface_mark_dirty(img.get());
   cairo_save(cr);
   cairo_translate(cr, l.originX, l.originY);
-  cairo_scale(cr, l.cell, l.cell);
+  cairo_scale(cr, static_cast<double>(l.cell) / scale, static_cast<double>(l.cell) / scale);
   cairo_set_source_surface(cr, img.get(), 0, 0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-  cairo_rectangle(cr, 0, 0, grid.width(), grid.height());
+  cairo_rectangle(cr, 0, 0, grid.width() * scale, grid.height() * scale);
   cairo_fill(cr);
   cairo_restore(cr);
+}
+
+// Runs of blocked cells in the rows of the map (the rectangles drawMapVector would draw).
+size_t blockedRuns(const Grid& grid) {
+  size_t runs = 0;
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x)
+      runs += grid.blocked(x, y) && (x == 0 || !grid.blocked(x - 1, y));
+  return runs;
 }
 
 // The map as rectangles: one per run of blocked cells in a row, all in one fill (for SVG).
@@ -247,17 +270,17 @@ void drawGraph(cairo_t* cr, const HvgGraph& g, const Layout& l, const DrawOption
 }
 
 void drawCorners(cairo_t* cr, const HvgGraph& g, const Layout& l) {
-  const double small = std::clamp(l.cell * 0.45, 2.0, 7.0);
+  const double small = std::clamp(l.cell * 0.45, 1.0, 7.0);
   for (const Vertex& v : g.vertical) diamond(cr, px(l, v.x), py(l, v.y), small * 1.35);
   setColor(cr, kVertical);
   cairo_fill(cr);
   for (const Vertex& v : g.horizontal) disc(cr, px(l, v.x), py(l, v.y), small * 0.8);
   setColor(cr, kHorizontal);
   cairo_fill(cr);
-  const double big = std::clamp(l.cell * 0.75, 3.5, 12.0);
+  const double big = std::clamp(l.cell * 0.75, 1.5, 12.0);
   for (const Point& p : g.vertices) disc(cr, px(l, p.x), py(l, p.y), big);
   setColor(cr, kGraphVertex);
-  cairo_set_line_width(cr, std::max(1.0, 0.6 * l.unit));
+  cairo_set_line_width(cr, std::clamp(0.15 * l.cell, 0.5, 1.8));
   cairo_stroke(cr);
 }
 
@@ -306,10 +329,12 @@ void drawAll(cairo_t* cr, const Drawing& d, const std::vector<LegendEntry>& lege
     cairo_show_text(cr, d.title.c_str());
   }
 
-  if (vectorMap)
+  if (!vectorMap)
+    drawMapRaster(cr, grid, l, 1);
+  else if (blockedRuns(grid) <= kMaxVectorRuns)
     drawMapVector(cr, grid, l);
   else
-    drawMapRaster(cr, grid, l);
+    drawMapRaster(cr, grid, l, l.cell);
   // The border: everything outside the map is blocked.
   cairo_rectangle(cr, l.originX - 0.5, l.originY - 0.5, l.mapWidth + 1, l.mapHeight + 1);
   setColor(cr, kBlocked);
@@ -318,6 +343,8 @@ void drawAll(cairo_t* cr, const Drawing& d, const std::vector<LegendEntry>& lege
 
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   if (d.graph != nullptr) drawGraph(cr, *d.graph, l, options);
+  // The corners under the paths: on small scales they would hide them.
+  if (d.graph != nullptr && options.showCorners) drawCorners(cr, *d.graph, l);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   for (const PathLayer& layer : d.paths) {
     if (layer.path.size() < 2) continue;
@@ -326,7 +353,6 @@ void drawAll(cairo_t* cr, const Drawing& d, const std::vector<LegendEntry>& lege
     cairo_set_line_width(cr, layer.width * l.unit);
     cairo_stroke(cr);
   }
-  if (d.graph != nullptr && options.showCorners) drawCorners(cr, *d.graph, l);
 
   const double endRadius = std::clamp(l.cell * 1.2, 6.0, 14.0);
   auto mark = [&](const Point& p, const Rgb& c) {

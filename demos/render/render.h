@@ -70,7 +70,9 @@ PictureGeometry pictureGeometry(const Drawing& drawing, const DrawOptions& optio
 /// Writes the drawing as a PNG file. Throws hvg::Error naming the file if it cannot be written
 /// and if the drawing has no grid.
 void writePng(const Drawing& drawing, const std::string& file, const DrawOptions& options = {});
-/// Writes the drawing as an SVG file (the map as vector rectangles). Same errors as writePng.
+/// Writes the drawing as an SVG file: the map as rectangles (one per run of blocked cells in a
+/// row), or, beyond 40000 runs, as an embedded image at the picture's resolution. Same errors as
+/// writePng.
 void writeSvg(const Drawing& drawing, const std::string& file, const DrawOptions& options = {});
 
 }  // namespace hvg

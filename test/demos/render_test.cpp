@@ -106,8 +106,8 @@ TEST(RenderTest, MapCellsAreDrawnWithYDown) {
 TEST(RenderTest, PathsAndMarkersAreDrawnWhereTheyAre) {
   const Grid grid = sampleGrid();
   HvgGraph graph;
-  graph.horizontal = {{5, 2}};
-  graph.vertical = {{5, 2}};
+  graph.horizontal = {{2, 2}};
+  graph.vertical = {{2, 2}};
   graph.vertices = {{0, 4}, {7, 0}, {5, 2}};
   graph.edges = {{0, 2}, {2, 1}};
   graph.scans = {{{0, 4}, {7, 4}}};
@@ -135,8 +135,8 @@ TEST(RenderTest, PathsAndMarkersAreDrawnWhereTheyAre) {
   const Pixel diag = at(4.0, 3.0);
   EXPECT_GT(diag.r, 200);
   EXPECT_LT(diag.b, 100);
-  // V_h at (5, 2): a magenta disc on top of the V_v diamond.
-  const Pixel vh = at(5.0, 2.0);
+  // V_h at the convex corner (2, 2): a magenta disc on top of the V_v diamond.
+  const Pixel vh = at(2.0, 2.0);
   EXPECT_GT(vh.r, 150);
   EXPECT_LT(vh.g, 100);
   EXPECT_GT(vh.b, 80);
