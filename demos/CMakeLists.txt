@@ -21,7 +21,7 @@ target_compile_definitions(hvg_cli PRIVATE HVG_DATA_DIR="${PROJECT_SOURCE_DIR}/d
 hvg_warnings(hvg_cli)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/floorplan_demo.cpp)
-  add_executable(floorplan_demo floorplan_demo.cpp)
+  add_executable(floorplan_demo EXCLUDE_FROM_ALL floorplan_demo.cpp)
   target_link_libraries(floorplan_demo PRIVATE hvg::hvg hvg_render)
   target_compile_definitions(floorplan_demo PRIVATE HVG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   hvg_warnings(floorplan_demo)
