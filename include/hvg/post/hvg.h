@@ -15,19 +15,24 @@ namespace hvg {
 class ThreadPool;
 
 struct HvgOptions {
-  unsigned threads = 0;        ///< worker threads; 0 = std::thread::hardware_concurrency()
-  bool validateInput = true;   ///< check the input with validatePath; throw hvg::Error if invalid
-  bool recordGraph = false;    ///< fill HvgResult::graph (for drawing and debugging)
+  unsigned threads = 0;       ///< worker threads; 0 = std::thread::hardware_concurrency()
+  bool validateInput = true;  ///< check the input with validatePath; throw hvg::Error if invalid
+  bool recordGraph = false;   ///< fill HvgResult::graph (for drawing and debugging)
+  /// Inputs with fewer scan origins (or graph vertices) than this run on the calling thread.
+  size_t parallelThreshold = 1024;
 };
 
 struct HvgStats {
-  size_t inputPoints = 0;       ///< points of the path as given
-  size_t scanOrigins = 0;       ///< lattice points of the path scanned from
-  size_t horizontalCorners = 0; ///< |V_h|
-  size_t verticalCorners = 0;   ///< |V_v|
-  size_t graphVertices = 0;     ///< |V_HVG|
-  size_t edgesTested = 0;       ///< line-of-sight tests made
-  size_t edgesKept = 0;         ///< visibility edges in the graph
+  size_t inputPoints = 0;        ///< points of the path as given
+  size_t scanOrigins = 0;        ///< points of the path scanned from (lattice points, and crossings
+                                 ///< of the path with lattice lines elsewhere)
+  size_t pathCorners = 0;        ///< convex corners and pinches that are lattice points of the path
+  size_t horizontalCorners = 0;  ///< |V_h|
+  size_t verticalCorners = 0;    ///< |V_v|
+  size_t graphVertices = 0;      ///< |V_HVG|
+  size_t edgesTested = 0;        ///< line-of-sight tests made
+  size_t edgesKept = 0;          ///< tests that found a visibility edge
+  size_t expanded = 0;           ///< A* states expanded
   double scanMicros = 0.0;
   double graphMicros = 0.0;
   double searchMicros = 0.0;
@@ -35,6 +40,11 @@ struct HvgStats {
   /// The graph's path would have been longer than the input (or no path was found): the input
   /// was returned unchanged.
   bool returnedInput = false;
+  /// Length of the graph's shortest path before the fallback; infinity when the graph (searched
+  /// up to the input's length) had none.
+  double graphLength = 0.0;
+  /// The graph's path failed validatePath (a bug, never expected): the input was returned.
+  bool outputRejected = false;
 };
 
 /// What the algorithm did, for pictures (filled when HvgOptions::recordGraph is set).
@@ -75,6 +85,19 @@ class HvgEngine {
   HvgOptions options_;
   std::unique_ptr<ThreadPool> pool_;
 };
+
+/// Where one HVG scan stops.
+struct ScanStop {
+  Vertex at;            ///< the last lattice vertex reached
+  bool corner = false;  ///< `at` is a convex corner (else the next move is blocked)
+};
+
+/// One scan: from lattice vertex `from` (inside [0, W] x [0, H]) along the lattice line in axis
+/// direction dir (kE, kN, kW or kS of lattice_moves.h), one lattice step at a time, until it
+/// reaches a convex corner (`from` included) or the next unit move is blocked. Word-level bit
+/// operations on the grid's rows or columns. Throws hvg::Error for a diagonal dir or a vertex
+/// outside the map.
+ScanStop scanLine(const Grid& grid, const Vertex& from, int dir);
 
 /// One call: a temporary engine (and thread pool) for one path.
 HvgResult tautenPath(const Grid& grid, const Path& path, const HvgOptions& options = {});

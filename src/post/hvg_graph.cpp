@@ -1,0 +1,196 @@
+// The visibility graph on V_HVG and its A* search. Edges are found when a state is expanded (the
+// same shortest path as building the whole graph first; see docs/algorithm.md), with the tests of
+// one expansion spread over the thread pool and merged in vertex order.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <vector>
+
+#include "hvg/domain/lattice_moves.h"
+#include "hvg/geometry/line_of_sight.h"
+#include "hvg_internal.h"
+
+namespace hvg::detail {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double micros(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+int sign(double v) { return (v > 0) - (v < 0); }
+
+// The tangent rule of one endpoint for the edge direction whose dx * dy has sign p.
+bool tangentAllows(const GraphVertex& v, int p) {
+  return v.tangent == 0 || p == 0 || p == v.tangent;
+}
+
+bool visible(const Grid& grid, const GraphVertex& a, const GraphVertex& b) {
+  if (a.isLattice && b.isLattice) return lineOfSight(grid, a.lattice, b.lattice);
+  return lineOfSight(grid, a.pos, b.pos);
+}
+
+struct HeapEntry {
+  double f;
+  double g;
+  uint32_t state;
+};
+
+// Smallest f first; among equal f the larger g; then the smaller state.
+struct HeapOrder {
+  bool operator()(const HeapEntry& a, const HeapEntry& b) const {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.g != b.g) return a.g < b.g;
+    return a.state > b.state;
+  }
+};
+
+enum Decision : uint8_t { kSkip = 0, kBlocked = 1, kVisible = 2 };
+
+}  // namespace
+
+GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
+                        ThreadPool* pool, size_t parallelThreshold) {
+  GraphSearch out;
+  const size_t n = vertices.size();
+  if (n < 2) return out;
+  // States: one per vertex, two for an intermediate pinch (one per free wedge).
+  std::vector<uint32_t> base(n + 1);
+  for (size_t i = 0; i < n; ++i) base[i + 1] = base[i] + (vertices[i].pinchMask ? 2U : 1U);
+  const size_t states = base[n];
+  std::vector<uint32_t> stateVertex(states);
+  for (size_t i = 0; i < n; ++i)
+    for (uint32_t s = base[i]; s < base[i + 1]; ++s) stateVertex[s] = static_cast<uint32_t>(i);
+
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> gval(states, inf);
+  std::vector<double> h(n);
+  for (size_t i = 0; i < n; ++i) h[i] = distance(vertices[i].pos, vertices[1].pos);
+  std::vector<uint32_t> parent(states, std::numeric_limits<uint32_t>::max());
+  std::vector<uint8_t> closed(states, 0);
+  std::vector<uint8_t> decision(n, kSkip);
+  std::vector<double> newG(n, inf);
+  std::vector<uint32_t> target(n, 0);
+
+  std::priority_queue<HeapEntry, std::vector<HeapEntry>, HeapOrder> open;
+  const uint32_t startState = base[0];
+  const uint32_t goalState = base[1];
+  gval[startState] = 0.0;
+  open.push({h[0], 0.0, startState});
+
+  const bool parallel = pool && pool->size() > 1 && n >= parallelThreshold;
+  const size_t chunk = parallel ? (n + 4 * pool->size() - 1) / (4 * pool->size()) : n;
+  std::vector<size_t> testedPerChunk((n + chunk - 1) / chunk, 0);
+
+  double graphMicros = 0.0;
+  const auto searchStart = Clock::now();
+  while (!open.empty()) {
+    const HeapEntry top = open.top();
+    open.pop();
+    if (closed[top.state] || top.g != gval[top.state]) continue;
+    closed[top.state] = 1;
+    if (top.state == goalState) break;
+    ++out.expanded;
+    const uint32_t uState = top.state;
+    const size_t ui = stateVertex[uState];
+    const GraphVertex& u = vertices[ui];
+    const int uWedge = u.pinchMask ? static_cast<int>(uState - base[ui]) : -1;
+    const double gu = top.g;
+    const double goalG = gval[goalState];
+
+    // Decide every candidate edge of u: reads shared state only, writes its own slots.
+    auto evaluate = [&](size_t lo, size_t hi) {
+      size_t tested = 0;
+      for (size_t vi = lo; vi < hi; ++vi) {
+        decision[vi] = kSkip;
+        if (vi == ui || vi == 0) continue;
+        const GraphVertex& v = vertices[vi];
+        const double dx = v.pos.x - u.pos.x;
+        const double dy = v.pos.y - u.pos.y;
+        const int p = sign(dx) * sign(dy);
+        if (!tangentAllows(u, p) || !tangentAllows(v, p)) continue;
+        if (uWedge >= 0 && pinchWedge(u.pinchMask, dx, dy) != uWedge) continue;
+        uint32_t vState = base[vi];
+        if (v.pinchMask) {
+          const int w = pinchWedge(v.pinchMask, -dx, -dy);
+          if (w < 0) continue;
+          vState += static_cast<uint32_t>(w);
+        }
+        if (closed[vState]) continue;
+        const double ng = gu + std::hypot(dx, dy);
+        if (ng >= gval[vState] || ng + h[vi] > bound || ng + h[vi] >= goalG) continue;
+        ++tested;
+        newG[vi] = ng;
+        target[vi] = vState;
+        decision[vi] = visible(grid, u, v) ? kVisible : kBlocked;
+      }
+      testedPerChunk[lo / chunk] += tested;
+    };
+    const auto t0 = Clock::now();
+    if (parallel)
+      pool->parallelFor(0, n, chunk, evaluate);
+    else
+      evaluate(0, n);
+    graphMicros += micros(t0, Clock::now());
+
+    for (size_t vi = 0; vi < n; ++vi) {
+      if (decision[vi] != kVisible) continue;
+      ++out.edgesKept;
+      const uint32_t vs = target[vi];
+      if (newG[vi] < gval[vs]) {
+        gval[vs] = newG[vi];
+        parent[vs] = uState;
+        open.push({newG[vi] + h[vi], newG[vi], vs});
+      }
+    }
+  }
+  for (size_t t : testedPerChunk) out.edgesTested += t;
+  out.graphMicros = graphMicros;
+  out.searchMicros = std::max(0.0, micros(searchStart, Clock::now()) - graphMicros);
+
+  if (!closed[goalState]) return out;
+  out.found = true;
+  for (uint32_t s = goalState; s != std::numeric_limits<uint32_t>::max(); s = parent[s]) {
+    out.vertexPath.push_back(stateVertex[s]);
+    if (s == startState) break;
+  }
+  std::reverse(out.vertexPath.begin(), out.vertexPath.end());
+  return out;
+}
+
+std::vector<std::pair<size_t, size_t>> allEdges(const Grid& grid,
+                                                const std::vector<GraphVertex>& vertices,
+                                                ThreadPool* pool, size_t parallelThreshold) {
+  const size_t n = vertices.size();
+  std::vector<std::vector<size_t>> rows(n);
+  auto row = [&](size_t lo, size_t hi) {
+    for (size_t i = lo; i < hi; ++i) {
+      const GraphVertex& a = vertices[i];
+      for (size_t j = i + 1; j < n; ++j) {
+        const GraphVertex& b = vertices[j];
+        const double dx = b.pos.x - a.pos.x;
+        const double dy = b.pos.y - a.pos.y;
+        const int p = sign(dx) * sign(dy);
+        if (!tangentAllows(a, p) || !tangentAllows(b, p)) continue;
+        if (a.pinchMask && pinchWedge(a.pinchMask, dx, dy) < 0) continue;
+        if (b.pinchMask && pinchWedge(b.pinchMask, -dx, -dy) < 0) continue;
+        if (visible(grid, a, b)) rows[i].push_back(j);
+      }
+    }
+  };
+  if (pool && pool->size() > 1 && n >= parallelThreshold / 8)
+    pool->parallelFor(0, n, 16, row);
+  else
+    row(0, n);
+  std::vector<std::pair<size_t, size_t>> edges;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j : rows[i]) edges.emplace_back(i, j);
+  return edges;
+}
+
+}  // namespace hvg::detail

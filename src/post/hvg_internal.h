@@ -1,0 +1,72 @@
+// Internal pieces of the HVG engine shared by src/post/hvg*.cpp (not installed, not public API).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "hvg/domain/grid.h"
+#include "hvg/geometry/point.h"
+#include "hvg/post/hvg.h"
+#include "hvg/util/thread_pool.h"
+
+namespace hvg::detail {
+
+/// A point where the path meets a lattice line: the horizontal line y = line (position along it
+/// = x) or the vertical line x = line (position = y). pos2 = 2 i when the position is the integer
+/// i, 2 i + 1 when it lies strictly between i and i + 1 (decided exactly).
+struct LineCrossing {
+  int32_t line = 0;
+  int64_t pos2 = 0;
+  Point at;  ///< the point (rounded when not a lattice point; for pictures only)
+};
+
+inline bool operator<(const LineCrossing& a, const LineCrossing& b) {
+  return a.line != b.line ? a.line < b.line : a.pos2 < b.pos2;
+}
+inline bool operator==(const LineCrossing& a, const LineCrossing& b) {
+  return a.line == b.line && a.pos2 == b.pos2;
+}
+
+/// Where a path meets the lattice, each list sorted and without repeats.
+struct PathCrossings {
+  std::vector<LineCrossing> horizontal;  ///< with horizontal lines y = k
+  std::vector<LineCrossing> vertical;    ///< with vertical lines x = k
+  std::vector<Vertex> latticePoints;     ///< lattice points of the path, by (y, x)
+};
+
+/// Exact crossings of a polyline (finite points inside the map's closure) with the lattice lines.
+PathCrossings pathCrossings(const Path& path);
+
+/// One vertex of the graph: s (index 0), g (index 1), then lattice vertices.
+struct GraphVertex {
+  Point pos;
+  Vertex lattice;
+  bool isLattice = false;
+  /// Edge directions (dx, dy) allowed at this vertex: 0 any; -1 only dx * dy <= 0; +1 only >= 0.
+  int8_t tangent = 0;
+  /// Vertex mask when the vertex is an intermediate pinch (two search states, one per wedge).
+  uint8_t pinchMask = 0;
+};
+
+struct GraphSearch {
+  bool found = false;
+  std::vector<size_t> vertexPath;  ///< indices into the vertices, s to g
+  size_t edgesTested = 0;
+  size_t edgesKept = 0;
+  size_t expanded = 0;
+  double graphMicros = 0.0;   ///< candidate filtering and line-of-sight tests
+  double searchMicros = 0.0;  ///< the rest of A*
+};
+
+/// A* from vertex 0 to vertex 1 over the visibility graph of `vertices`, whose edges are found
+/// when a state is expanded; only paths no longer than `bound` are searched for.
+GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
+                        ThreadPool* pool, size_t parallelThreshold);
+
+/// Every visibility edge (i < j) allowed by the tangent and pinch rules, in (i, j) order.
+std::vector<std::pair<size_t, size_t>> allEdges(const Grid& grid,
+                                                const std::vector<GraphVertex>& vertices,
+                                                ThreadPool* pool, size_t parallelThreshold);
+
+}  // namespace hvg::detail

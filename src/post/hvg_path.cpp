@@ -1,0 +1,123 @@
+// Where the input path meets the lattice lines, decided exactly: integer arithmetic for segments
+// between lattice points, CGAL's filtered exact orientation predicate otherwise.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include "hvg_internal.h"
+
+namespace hvg::detail {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+// A point in the frame (u along the lines, v across them).
+struct FramePoint {
+  double u;
+  double v;
+};
+
+bool isInt(double x) { return std::floor(x) == x; }
+
+int64_t pos2Of(double u) {
+  const double f = std::floor(u);
+  return 2 * static_cast<int64_t>(f) + (f == u ? 0 : 1);
+}
+
+Point toPlane(double u, double v, bool horizontal) {
+  return horizontal ? Point{u, v} : Point{v, u};
+}
+
+// Where the segment a-b crosses the line v = k, for k strictly between a.v and b.v.
+int64_t crossingPos2(FramePoint a, FramePoint b, int64_t k) {
+  if (b.v < a.v) std::swap(a, b);
+  if (isInt(a.u) && isInt(a.v) && isInt(b.u) && isInt(b.v)) {
+    const int64_t au = static_cast<int64_t>(a.u);
+    const int64_t av = static_cast<int64_t>(a.v);
+    const int64_t bu = static_cast<int64_t>(b.u);
+    const int64_t bv = static_cast<int64_t>(b.v);
+    const int64_t num = (k - av) * (bu - au);
+    const int64_t den = bv - av;  // > 0
+    int64_t q = num / den;
+    int64_t r = num % den;
+    if (r < 0) {
+      --q;
+      r += den;
+    }
+    return 2 * (au + q) + (r == 0 ? 0 : 1);
+  }
+  // Upward line a -> b: (X, k) is left of it (orientation > 0) iff X is before the crossing, on
+  // it iff X is the crossing.
+  const Kernel::Point_2 pa(a.u, a.v);
+  const Kernel::Point_2 pb(b.u, b.v);
+  auto side = [&](int64_t x) {
+    return static_cast<int>(
+        CGAL::orientation(pa, pb, Kernel::Point_2(static_cast<double>(x), static_cast<double>(k))));
+  };
+  int64_t c = static_cast<int64_t>(
+      std::floor(a.u + (static_cast<double>(k) - a.v) * (b.u - a.u) / (b.v - a.v)));
+  while (side(c) < 0) --c;       // c is after the crossing
+  while (side(c + 1) >= 0) ++c;  // c + 1 is not after it
+  return 2 * c + (side(c) == 0 ? 0 : 1);
+}
+
+double crossingAt(FramePoint a, FramePoint b, int64_t k, int64_t pos2) {
+  if (pos2 % 2 == 0) return static_cast<double>(pos2 / 2);
+  const double lo = static_cast<double>((pos2 - 1) / 2);
+  const double u = a.u + (static_cast<double>(k) - a.v) * (b.u - a.u) / (b.v - a.v);
+  return std::min(std::max(u, lo + 1e-9), lo + 1 - 1e-9);  // keep the decided interval
+}
+
+// Crossings with the lines of one family (horizontal = lines y = k).
+std::vector<LineCrossing> crossings(const Path& path, bool horizontal) {
+  std::vector<LineCrossing> out;
+  auto frame = [&](const Point& p) {
+    return horizontal ? FramePoint{p.x, p.y} : FramePoint{p.y, p.x};
+  };
+  auto add = [&](int64_t line, int64_t pos2, double u) {
+    out.push_back(
+        {static_cast<int32_t>(line), pos2, toPlane(u, static_cast<double>(line), horizontal)});
+  };
+  for (size_t i = 0; i < path.size(); ++i) {
+    const FramePoint a = frame(path[i]);
+    if (isInt(a.v)) add(static_cast<int64_t>(a.v), pos2Of(a.u), a.u);
+    if (i + 1 == path.size()) continue;
+    const FramePoint b = frame(path[i + 1]);
+    if (a.v == b.v) {
+      if (!isInt(a.v)) continue;
+      // Along the line: every lattice point strictly inside the segment.
+      const double lo = std::min(a.u, b.u);
+      const double hi = std::max(a.u, b.u);
+      for (int64_t x = static_cast<int64_t>(std::floor(lo)) + 1; static_cast<double>(x) < hi; ++x)
+        add(static_cast<int64_t>(a.v), 2 * x, static_cast<double>(x));
+      continue;
+    }
+    const double lo = std::min(a.v, b.v);
+    const double hi = std::max(a.v, b.v);
+    for (int64_t k = static_cast<int64_t>(std::floor(lo)) + 1; static_cast<double>(k) < hi; ++k) {
+      const int64_t pos2 = crossingPos2(a, b, k);
+      add(k, pos2, crossingAt(a, b, k, pos2));
+    }
+  }
+  std::stable_sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace
+
+PathCrossings pathCrossings(const Path& path) {
+  PathCrossings pc;
+  pc.horizontal = crossings(path, true);
+  pc.vertical = crossings(path, false);
+  for (const LineCrossing& c : pc.horizontal)
+    if (c.pos2 % 2 == 0)
+      pc.latticePoints.push_back(Vertex{static_cast<int32_t>(c.pos2 / 2), c.line});
+  return pc;  // horizontal is sorted by (y, x): so are the lattice points
+}
+
+}  // namespace hvg::detail

@@ -1,0 +1,468 @@
+#include "hvg/post/hvg.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <queue>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "hvg/domain/lattice_moves.h"
+#include "hvg/geometry/line_of_sight.h"
+#include "hvg/geometry/path_validator.h"
+#include "hvg/util/error.h"
+#include "support/test_support.h"
+
+namespace hvg {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Helpers: a naive scan, a small octile Dijkstra on the corner lattice, the brute-force optimum.
+
+ScanStop naiveScan(const Grid& g, Vertex v, int dir) {
+  while (true) {
+    if (g.isConvexCorner(v.x, v.y)) return {v, true};
+    if (!canMove(g, v, dir)) return {v, false};
+    v.x += kDirX[dir];
+    v.y += kDirY[dir];
+  }
+}
+
+// Octile-shortest lattice path with the pinch rule (states (vertex, wedge)); empty if none.
+LatticePath latticeDijkstra(const Grid& g, Vertex s, Vertex t) {
+  const int w = g.width() + 1;
+  const int h = g.height() + 1;
+  auto id = [&](Vertex v, int wedge) { return (static_cast<size_t>(v.y) * w + v.x) * 2 + wedge; };
+  const size_t n = static_cast<size_t>(w) * h * 2;
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<size_t> par(n, n);
+  using Item = std::pair<double, size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  dist[id(s, 0)] = 0;
+  open.push({0.0, id(s, 0)});
+  const bool startFree = true;
+  (void)startFree;
+  size_t goal = n;
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d != dist[u]) continue;
+    const size_t cell = u / 2;
+    const Vertex v{static_cast<int32_t>(cell % w), static_cast<int32_t>(cell / w)};
+    const int wedge = static_cast<int>(u % 2);
+    if (v == t) {
+      goal = u;
+      break;
+    }
+    const uint8_t mask = g.vertexMask(v.x, v.y);
+    const bool pinch = g.isPinch(v.x, v.y) && !(v == s);
+    for (int dir = 0; dir < 8; ++dir) {
+      if (!canMove(g, v, dir)) continue;
+      if (pinch && pinchWedge(mask, kDirX[dir], kDirY[dir]) != wedge) continue;
+      const Vertex nv{v.x + kDirX[dir], v.y + kDirY[dir]};
+      int nw = 0;
+      if (g.isPinch(nv.x, nv.y))
+        nw = pinchWedge(g.vertexMask(nv.x, nv.y), -kDirX[dir], -kDirY[dir]);
+      if (nw < 0) continue;
+      const size_t k = id(nv, nw);
+      const double nd = d + (isDiagonal(dir) ? std::sqrt(2.0) : 1.0);
+      if (nd < dist[k]) {
+        dist[k] = nd;
+        par[k] = u;
+        open.push({nd, k});
+      }
+    }
+  }
+  LatticePath path;
+  if (goal == n) return path;
+  for (size_t u = goal; u != n; u = par[u]) {
+    const size_t cell = u / 2;
+    path.push_back(Vertex{static_cast<int32_t>(cell % w), static_cast<int32_t>(cell / w)});
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// The any-angle optimum: Dijkstra over the visibility graph of s, t and ALL convex corners.
+double globalOptimum(const Grid& g, const Point& s, const Point& t, Path* best = nullptr) {
+  std::vector<Point> pts{s, t};
+  for (int y = 0; y <= g.height(); ++y)
+    for (int x = 0; x <= g.width(); ++x)
+      if (g.isConvexCorner(x, y)) pts.push_back(Point{double(x), double(y)});
+  const size_t n = pts.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<size_t> par(n, n);
+  std::vector<char> done(n, 0);
+  dist[0] = 0;
+  for (size_t it = 0; it < n; ++it) {
+    size_t u = n;
+    for (size_t i = 0; i < n; ++i)
+      if (!done[i] && (u == n || dist[i] < dist[u])) u = i;
+    if (u == n || !std::isfinite(dist[u])) break;
+    done[u] = 1;
+    if (u == 1) break;
+    for (size_t v = 0; v < n; ++v) {
+      if (done[v]) continue;
+      const double nd = dist[u] + distance(pts[u], pts[v]);
+      if (nd < dist[v] && lineOfSight(g, pts[u], pts[v])) {
+        dist[v] = nd;
+        par[v] = u;
+      }
+    }
+  }
+  if (best && std::isfinite(dist[1])) {
+    best->clear();
+    for (size_t u = 1; u != n; u = par[u]) best->push_back(pts[u]);
+    std::reverse(best->begin(), best->end());
+  }
+  return dist[1];
+}
+
+// Collinear points dropped: the same polyline given by its turning points only.
+Path turningPoints(const Path& p) {
+  Path out;
+  for (const Point& q : p) {
+    if (!out.empty() && out.back() == q) continue;
+    while (out.size() >= 2) {
+      const Point& a = out[out.size() - 2];
+      const Point& b = out.back();
+      const double cross = (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x);
+      const double dot = (b.x - a.x) * (q.x - b.x) + (b.y - a.y) * (q.y - b.y);
+      if (cross == 0 && dot > 0)
+        out.pop_back();
+      else
+        break;
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+bool sameBits(const Point& a, const Point& b) {
+  return std::memcmp(&a.x, &b.x, sizeof(double)) == 0 &&
+         std::memcmp(&a.y, &b.y, sizeof(double)) == 0;
+}
+
+Vertex randomFreeVertex(const Grid& g, std::mt19937_64& rng) {
+  while (true) {
+    const Vertex v{static_cast<int32_t>(rng() % (g.width() + 1)),
+                   static_cast<int32_t>(rng() % (g.height() + 1))};
+    if (g.inFreeClosure(toPoint(v))) return v;
+  }
+}
+
+Point randomFreePoint(const Grid& g, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> ux(0.0, g.width());
+  std::uniform_real_distribution<double> uy(0.0, g.height());
+  while (true) {
+    const Point p{ux(rng), uy(rng)};
+    if (g.free(static_cast<int>(p.x), static_cast<int>(p.y))) return p;
+  }
+}
+
+// Checks every guarantee that does not need the homotopic oracle.
+void checkResult(const Grid& g, const Path& input, const HvgResult& r, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_FALSE(r.path.empty());
+  const PathCheck check = validatePath(g, r.path);
+  EXPECT_TRUE(check.valid()) << check.message;
+  EXPECT_FALSE(r.stats.outputRejected);
+  EXPECT_TRUE(sameBits(r.path.front(), input.front()));
+  EXPECT_TRUE(sameBits(r.path.back(), input.back()));
+  EXPECT_LE(r.length, r.inputLength);
+  EXPECT_DOUBLE_EQ(r.length, pathLength(r.path));
+  EXPECT_DOUBLE_EQ(r.inputLength, pathLength(input));
+  const double opt = globalOptimum(g, input.front(), input.back());
+  EXPECT_GE(r.length, opt - 1e-9);
+  EXPECT_LE(r.stats.edgesKept, r.stats.edgesTested);
+  EXPECT_GE(r.stats.graphVertices, 2U);
+}
+
+HvgOptions opts(unsigned threads, size_t threshold = 1024) {
+  HvgOptions o;
+  o.threads = threads;
+  o.parallelThreshold = threshold;
+  return o;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scans.
+
+TEST(HvgScan, WordScanMatchesNaiveScanOnRandomGrids) {
+  size_t checked = 0;
+  for (int size : {1, 3, 62, 63, 64, 65, 127, 130}) {
+    for (double density : {0.05, 0.3, 0.6}) {
+      const Grid g = test::randomGrid(size, (size * 7) % 67 + 1, density, 1000 + size);
+      for (int y = 0; y <= g.height(); ++y)
+        for (int x = 0; x <= g.width(); ++x)
+          for (int dir : {kE, kN, kW, kS}) {
+            const ScanStop a = scanLine(g, Vertex{x, y}, dir);
+            const ScanStop b = naiveScan(g, Vertex{x, y}, dir);
+            ASSERT_EQ(a.at, b.at) << size << " " << density << " (" << x << "," << y << ") " << dir;
+            ASSERT_EQ(a.corner, b.corner);
+            ++checked;
+          }
+    }
+  }
+  EXPECT_GT(checked, 100000U);
+}
+
+TEST(HvgScan, HandMade) {
+  // y = 0 first. Cell (2,1) blocked: corners (2,1), (3,1), (2,2), (3,2).
+  const Grid g = gridFromRows({".....", "..@..", "....."});
+  EXPECT_EQ(scanLine(g, {0, 1}, kE).at, (Vertex{2, 1}));
+  EXPECT_TRUE(scanLine(g, {0, 1}, kE).corner);
+  EXPECT_EQ(scanLine(g, {2, 1}, kE).at, (Vertex{2, 1}));  // a corner at the origin counts
+  EXPECT_EQ(scanLine(g, {0, 0}, kE).at, (Vertex{5, 0}));  // along the border to the end
+  EXPECT_FALSE(scanLine(g, {0, 0}, kE).corner);
+  EXPECT_EQ(scanLine(g, {2, 0}, kN).at, (Vertex{2, 1}));
+  EXPECT_EQ(scanLine(g, {4, 3}, kS).at, (Vertex{4, 0}));
+  EXPECT_THROW(scanLine(g, {6, 0}, kE), Error);
+  EXPECT_THROW(scanLine(g, {0, 0}, kNE), Error);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Edge cases and errors.
+
+TEST(Hvg, EmptySingleAndLoop) {
+  const Grid g = gridFromRows({"...", "...", "..."});
+  HvgEngine e(opts(2));
+  EXPECT_TRUE(e.run(g, Path{}).path.empty());
+  const HvgResult one = e.run(g, Path{{0.5, 1.25}});
+  ASSERT_EQ(one.path.size(), 1U);
+  EXPECT_TRUE(sameBits(one.path[0], Point{0.5, 1.25}));
+  const HvgResult loop = e.run(g, Path{{1, 1}, {2, 2}, {1, 2}, {1, 1}});
+  ASSERT_EQ(loop.path.size(), 1U);
+  EXPECT_EQ(loop.path[0], (Point{1, 1}));
+  EXPECT_EQ(loop.length, 0.0);
+}
+
+TEST(Hvg, InvalidInputThrowsNamingSegmentAndRule) {
+  const Grid g = gridFromRows({"...", ".@.", "..."});
+  HvgEngine e(opts(1));
+  try {
+    e.run(g, Path{{0, 0}, {0, 3}, {3, 0}});
+    FAIL() << "no exception";
+  } catch (const Error& err) {
+    const std::string m = err.what();
+    EXPECT_NE(m.find("segment 1"), std::string::npos) << m;
+    EXPECT_NE(m.find("blocked cell"), std::string::npos) << m;
+  }
+  try {
+    e.run(g, Path{{1.5, 1.5}, {0, 0}});
+    FAIL() << "no exception";
+  } catch (const Error& err) {
+    EXPECT_NE(std::string(err.what()).find("start"), std::string::npos) << err.what();
+  }
+  // Without validation the engine still refuses points off the map.
+  HvgOptions o = opts(1);
+  o.validateInput = false;
+  HvgEngine lax(o);
+  EXPECT_THROW(lax.run(g, Path{{0, 0}, {9, 9}}), Error);
+  EXPECT_THROW(lax.run(g, Path{{0, 0}, {std::nan(""), 1}}), Error);
+}
+
+TEST(Hvg, StraightLineAndAroundABlock) {
+  const Grid g = gridFromRows({"......", "......", "..@@..", "......", "......"});
+  HvgEngine e(opts(1));
+  // A detour above-left of the block: tautened around its corner (2, 3).
+  const Path detour{{0, 0}, {0, 5}, {6, 5}};
+  const HvgResult r = e.run(g, detour);
+  checkResult(g, detour, r, "detour");
+  EXPECT_NEAR(r.length, std::sqrt(13.0) + std::sqrt(20.0), 1e-12);
+  ASSERT_EQ(r.path.size(), 3U);
+  EXPECT_EQ(r.path[1], (Point{2, 3}));
+  // Around the block from below-left to above-right: the graph bends at a block corner.
+  const LatticePath lp = latticeDijkstra(g, {0, 2}, {6, 3});
+  ASSERT_FALSE(lp.empty());
+  const HvgResult r2 = e.run(g, lp);
+  checkResult(g, toPath(lp), r2, "block");
+  EXPECT_NEAR(r2.length, globalOptimum(g, {0, 2}, {6, 3}), 1e-9);
+}
+
+TEST(Hvg, PinchIsNeverSqueezedThrough) {
+  // Cells (2,2) and (3,3) blocked: (3,3) is a pinch. A path around it must not cut through.
+  const Grid g = gridFromRows({"......", "......", "..@...", "...@..", "......", "......"});
+  ASSERT_TRUE(g.isPinch(3, 3));
+  HvgEngine e(opts(1));
+  const LatticePath lp = latticeDijkstra(g, {1, 5}, {5, 1});
+  ASSERT_FALSE(lp.empty());
+  const HvgResult r = e.run(g, lp);
+  checkResult(g, toPath(lp), r, "around the pinch");
+  // A path that bounces off the pinch vertex (corner of the path) stays valid.
+  const Path touch{{1, 5}, {3, 3}, {1, 3}};
+  ASSERT_TRUE(validatePath(g, touch).valid());
+  const HvgResult r2 = e.run(g, touch);
+  checkResult(g, touch, r2, "touches the pinch");
+  EXPECT_NEAR(r2.length, 2.0, 1e-12);
+}
+
+TEST(Hvg, NonLatticeEndsAreKeptBitwise) {
+  const Grid g = gridFromRows({"......", "..@...", "..@...", "......"});
+  HvgEngine e(opts(1));
+  const Path p{{0.1, 0.3}, {0.1 + 0.2, 3.7}, {4.0 / 3.0, 3.9}, {5.0 - 1e-9, 3.1}, {4.5, 0.1 + 0.2}};
+  ASSERT_TRUE(validatePath(g, p).valid());
+  const HvgResult r = e.run(g, p);
+  checkResult(g, p, r, "non-lattice");
+  EXPECT_FALSE(r.stats.returnedInput);
+}
+
+TEST(Hvg, ReturnsTheInputWhenItIsAlreadyShortest) {
+  const Grid g = gridFromRows({"....", "....", "...."});
+  HvgEngine e(opts(1));
+  const Path p{{0.5, 0.5}, {3.5, 2.5}};
+  const HvgResult r = e.run(g, p);
+  checkResult(g, p, r, "already straight");
+  EXPECT_EQ(r.path.size(), 2U);
+  EXPECT_NEAR(r.length, r.inputLength, 1e-12);
+}
+
+TEST(Hvg, RecordGraphIsConsistent) {
+  const Grid g = test::randomGrid(30, 20, 0.25, 7);
+  std::mt19937_64 rng(3);
+  HvgOptions o = opts(2, 1);
+  o.recordGraph = true;
+  HvgEngine e(o);
+  int runs = 0;
+  for (int q = 0; q < 20; ++q) {
+    const LatticePath lp = latticeDijkstra(g, randomFreeVertex(g, rng), randomFreeVertex(g, rng));
+    if (lp.size() < 3) continue;
+    const HvgResult r = e.run(g, lp);
+    ++runs;
+    ASSERT_GE(r.graph.vertices.size(), 2U);
+    EXPECT_EQ(r.graph.vertices.size(), r.stats.graphVertices);
+    EXPECT_EQ(r.graph.vertices[0], toPoint(lp.front()));
+    EXPECT_EQ(r.graph.vertices[1], toPoint(lp.back()));
+    EXPECT_EQ(r.graph.horizontal.size(), r.stats.horizontalCorners);
+    EXPECT_EQ(r.graph.vertical.size(), r.stats.verticalCorners);
+    EXPECT_FALSE(r.graph.scans.empty());
+    for (const Vertex& v : r.graph.horizontal) EXPECT_TRUE(g.isConvexCorner(v.x, v.y));
+    for (const auto& [a, b] : r.graph.scans) EXPECT_TRUE(a.x == b.x || a.y == b.y);
+    for (const auto& [i, j] : r.graph.edges) {
+      ASSERT_LT(i, j);
+      ASSERT_LT(j, r.graph.vertices.size());
+      EXPECT_TRUE(lineOfSight(g, r.graph.vertices[i], r.graph.vertices[j]));
+    }
+    if (r.stats.returnedInput) continue;
+    // Every segment of the output is an edge of the recorded graph.
+    for (size_t k = 1; k < r.path.size(); ++k) {
+      auto at = [&](const Point& p) {
+        return std::find(r.graph.vertices.begin(), r.graph.vertices.end(), p) -
+               r.graph.vertices.begin();
+      };
+      size_t i = at(r.path[k - 1]);
+      size_t j = at(r.path[k]);
+      if (i > j) std::swap(i, j);
+      EXPECT_NE(std::find(r.graph.edges.begin(), r.graph.edges.end(), std::make_pair(i, j)),
+                r.graph.edges.end());
+    }
+  }
+  EXPECT_GT(runs, 10);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Properties on random grids.
+
+TEST(HvgProperty, LatticePathsTurningPointsAndThreads) {
+  HvgEngine one(opts(1, 1));
+  HvgEngine two(opts(2, 1));
+  HvgEngine eight(opts(8, 1));
+  std::mt19937_64 rng(42);
+  size_t instances = 0;
+  size_t improved = 0;
+  for (int map = 0; map < 30; ++map) {
+    const int w = 8 + static_cast<int>(rng() % 30);
+    const int h = 8 + static_cast<int>(rng() % 30);
+    const Grid g = test::randomGrid(w, h, 0.1 + 0.04 * (map % 8), 500 + map);
+    for (int q = 0; q < 8; ++q) {
+      const Vertex s = randomFreeVertex(g, rng);
+      const Vertex t = randomFreeVertex(g, rng);
+      // Via a random waypoint: varied homotopy classes, not only shortest ones.
+      LatticePath lp = latticeDijkstra(g, s, randomFreeVertex(g, rng));
+      const LatticePath second = lp.empty() ? LatticePath{} : latticeDijkstra(g, lp.back(), t);
+      if (lp.empty() || second.empty()) continue;
+      lp.insert(lp.end(), second.begin() + 1, second.end());
+      const Path p = toPath(lp);
+      if (!validatePath(g, p).valid()) continue;  // a bend at a pinch waypoint
+      const HvgResult r1 = one.run(g, p);
+      checkResult(g, p, r1, "lattice map " + std::to_string(map));
+      const HvgResult r2 = two.run(g, p);
+      const HvgResult r8 = eight.run(g, p);
+      ASSERT_EQ(r1.path.size(), r2.path.size());
+      ASSERT_EQ(r1.path.size(), r8.path.size());
+      for (size_t i = 0; i < r1.path.size(); ++i) {
+        EXPECT_TRUE(sameBits(r1.path[i], r2.path[i]));
+        EXPECT_TRUE(sameBits(r1.path[i], r8.path[i]));
+      }
+      EXPECT_EQ(r1.stats.edgesTested, r8.stats.edgesTested);
+      EXPECT_EQ(r1.stats.graphVertices, r8.stats.graphVertices);
+      // The same polyline given by its turning points only: the same lattice points, the same
+      // scans, the same graph and the same answer.
+      const Path tp = turningPoints(p);
+      const HvgResult rt = one.run(g, tp);
+      checkResult(g, tp, rt, "turning points");
+      EXPECT_EQ(rt.stats.graphVertices, r1.stats.graphVertices);
+      EXPECT_NEAR(rt.length, r1.length, 1e-9);
+      ++instances;
+      if (r1.length < r1.inputLength - 1e-9) ++improved;
+    }
+  }
+  EXPECT_GT(instances, 150U);
+  EXPECT_GT(improved, instances / 2);
+}
+
+TEST(HvgProperty, TautInputsAreReproducedByTheGraph) {
+  // The any-angle optimum is the shortest path of its own homotopy class: the graph built from
+  // it (turning points only, lattice bends) must contain a path at least as short.
+  HvgEngine e(opts(2, 1));
+  std::mt19937_64 rng(9);
+  size_t instances = 0;
+  for (int map = 0; map < 25; ++map) {
+    const Grid g = test::randomGrid(10 + map, 12 + map % 7, 0.15 + 0.02 * (map % 10), 900 + map);
+    for (int q = 0; q < 6; ++q) {
+      const Point s = toPoint(randomFreeVertex(g, rng));
+      const Point t = q % 2 ? randomFreePoint(g, rng) : toPoint(randomFreeVertex(g, rng));
+      Path best;
+      if (!std::isfinite(globalOptimum(g, s, t, &best)) || best.size() < 2 || s == t) continue;
+      ASSERT_TRUE(validatePath(g, best).valid());
+      const HvgResult r = e.run(g, best);
+      checkResult(g, best, r, "taut map " + std::to_string(map));
+      EXPECT_LE(r.stats.graphLength, r.inputLength + 1e-9);
+      ++instances;
+    }
+  }
+  EXPECT_GT(instances, 100U);
+}
+
+TEST(HvgProperty, NonLatticePolylines) {
+  // Random waypoints on free space joined by visible segments, like a sampling planner's path.
+  HvgEngine one(opts(1, 1));
+  HvgEngine two(opts(2, 1));
+  std::mt19937_64 rng(77);
+  size_t instances = 0;
+  for (int map = 0; map < 20; ++map) {
+    const Grid g = test::randomGrid(20, 16, 0.12 + 0.01 * map, 300 + map);
+    for (int q = 0; q < 10; ++q) {
+      Path p{randomFreePoint(g, rng)};
+      for (int tries = 0; tries < 400 && p.size() < 8; ++tries) {
+        const Point c = randomFreePoint(g, rng);
+        if (lineOfSight(g, p.back(), c)) p.push_back(c);
+      }
+      if (p.size() < 3 || !validatePath(g, p).valid()) continue;
+      const HvgResult r = one.run(g, p);
+      checkResult(g, p, r, "polyline map " + std::to_string(map));
+      const HvgResult r2 = two.run(g, p);
+      ASSERT_EQ(r.path.size(), r2.path.size());
+      for (size_t i = 0; i < r.path.size(); ++i) EXPECT_TRUE(sameBits(r.path[i], r2.path[i]));
+      ++instances;
+    }
+  }
+  EXPECT_GT(instances, 100U);
+}
+
+}  // namespace
+}  // namespace hvg
