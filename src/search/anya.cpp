@@ -17,7 +17,7 @@ namespace hvg {
 namespace {
 
 using Slope = Anya::Slope;
-constexpr double kEps = 1e-10;
+constexpr double kEps = 1e-11;
 
 // Numerators and denominators are bounded by the grid's sides (at most 2^20, see Grid), so the
 // cross products fit in int64 with room to spare.
@@ -83,7 +83,6 @@ Anya::Anya(const Grid& grid) : grid_(grid) {
   if (v >= (uint64_t{1} << 31))
     throw Error("the grid is too large for ANYA (more than 2^31 vertices)");
   bestG_.assign(static_cast<size_t>(v), 0.0);
-  bestFrom_.assign(static_cast<size_t>(v), 0);
   stamp_.assign(static_cast<size_t>(v), 0);
 }
 
@@ -116,17 +115,17 @@ void Anya::pushNode(const Node& n, double h) {
   ++generated_;
 }
 
-bool Anya::acceptRoot(const Vertex& c, double g, const Vertex& from) {
-  const uint32_t w = static_cast<uint32_t>(grid_.width() + 1);
-  const size_t i = static_cast<size_t>(c.y) * w + static_cast<size_t>(c.x);
-  const uint32_t f = static_cast<uint32_t>(from.y) * w + static_cast<uint32_t>(from.x);
+bool Anya::acceptRoot(const Vertex& c, double g) {
+  // Root-level pruning: a root is kept only when reached strictly shorter than before. A second
+  // arrival with the same length from another direction adds nothing: through a convex corner
+  // the non-taut continuations of one arrival are strictly beaten elsewhere (docs/baselines.md).
+  const size_t i =
+      static_cast<size_t>(c.y) * static_cast<size_t>(grid_.width() + 1) + static_cast<size_t>(c.x);
   if (stamp_[i] != generation_ || g < bestG_[i] - kEps) {
     stamp_[i] = generation_;
     bestG_[i] = g;
-    bestFrom_[i] = f;
     return true;
   }
-  if (g <= bestG_[i] + kEps) return bestFrom_[i] != f;  // an equal length from elsewhere
   return false;
 }
 
@@ -203,7 +202,7 @@ void Anya::turnFromFlatCorner(uint32_t m, const Vertex& root, double rootG, cons
     const int cy = dir > 0 ? c.y : c.y - 1;  // the strip the turn goes into
     if (!grid_.blocked(behind, cy)) continue;
     const double g = rootG + distance(root, c);
-    if (!acceptRoot(c, g, root)) continue;
+    if (!acceptRoot(c, g)) continue;
     if (step > 0) {
       const int k2 = rows.nextBlocked(cy, ahead) - 1;
       addCone(c, g, static_cast<int32_t>(m), c.y + dir, dir, {0, 1}, true, {k2 + 1 - c.x, 1}, true);
@@ -253,13 +252,13 @@ void Anya::expandCone(uint32_t m) {
     const Vertex c{k, y};
     if (grid_.blocked(k - 1, before) && s.n <= 0) {
       const double g = n.g + distance(r, c);
-      if (!acceptRoot(c, g, r)) return;
+      if (!acceptRoot(c, g)) return;
       const int k1 = rows.prevBlocked(beyond, k - 1) + 1;
       addCone(c, g, self, next, d, {k1 - k, 1}, true, s, true);
       addFlat(c, g, self, flatEnd(c, -1), k);
     } else if (grid_.blocked(k, before) && s.n >= 0) {
       const double g = n.g + distance(r, c);
-      if (!acceptRoot(c, g, r)) return;
+      if (!acceptRoot(c, g)) return;
       const int k2 = rows.nextBlocked(beyond, k) - 1;
       addCone(c, g, self, next, d, s, true, {k2 + 1 - k, 1}, true);
       addFlat(c, g, self, k, flatEnd(c, 1));
@@ -325,7 +324,7 @@ void Anya::expandCone(uint32_t m) {
       if (inInterval(sc)) {
         const Vertex c{k1, y};
         const double g = n.g + distance(r, c);
-        if (acceptRoot(c, g, r)) {
+        if (acceptRoot(c, g)) {
           Slope top = sc;
           const Slope runEnd{static_cast<int64_t>(k2) + 1 - k1, 1};
           if (cmp(runEnd, top) < 0) top = runEnd;
@@ -338,7 +337,7 @@ void Anya::expandCone(uint32_t m) {
       if (inInterval(sc)) {
         const Vertex c{k2 + 1, y};
         const double g = n.g + distance(r, c);
-        if (acceptRoot(c, g, r)) {
+        if (acceptRoot(c, g)) {
           Slope bottom = sc;
           const Slope runStart{static_cast<int64_t>(k1) - (k2 + 1), 1};
           if (cmp(runStart, bottom) > 0) bottom = runStart;
@@ -368,7 +367,7 @@ SearchResult Anya::search(const Vertex& start, const Vertex& goal) {
   nodes_.clear();
   heap_.clear();
   generated_ = 0;
-  acceptRoot(start, 0.0, start);
+  acceptRoot(start, 0.0);
 
   // The start: every direction. Flat runs both ways, and cones into the strips above and below.
   const Rows rows{grid_};

@@ -52,8 +52,8 @@ class Anya : public GridSearch {
 
   void expandCone(uint32_t m);
   void expandFlat(uint32_t m);
-  // A new root c reached from node m's root: false if pruned.
-  bool acceptRoot(const Vertex& c, double g, const Vertex& from);
+  // A new root c reached with length g: false if pruned (not strictly shorter than before).
+  bool acceptRoot(const Vertex& c, double g);
   void addCone(const Vertex& root, double g, int32_t parent, int32_t row, int dir, Slope lo,
                bool loClosed, Slope hi, bool hiClosed);
   void addFlat(const Vertex& root, double g, int32_t parent, int32_t xlo, int32_t xhi);
@@ -68,7 +68,6 @@ class Anya : public GridSearch {
   std::vector<Entry> heap_;
   // Root history (best g per lattice vertex), reused through generation stamps.
   std::vector<double> bestG_;
-  std::vector<uint32_t> bestFrom_;
   std::vector<uint32_t> stamp_;
   uint32_t generation_ = 0;
   size_t generated_ = 0;
