@@ -66,6 +66,7 @@ TEST_P(SharedMaps, JpsMatchesAStar) {
   size_t astarExpanded = 0;
   size_t jpsExpanded = 0;
   for (const std::string& mapFile : maps) {
+    const size_t queriesBefore = queries;
     const Grid grid = readMovingAiMap(mapFile);
     const std::vector<ScenarioQuery> scen = readScenario(mapFile + ".scen");
     checkScenario(scen, grid, mapFile + ".scen");
@@ -99,6 +100,9 @@ TEST_P(SharedMaps, JpsMatchesAStar) {
       ASSERT_NEAR(j.length, pathLength(j.path), 1e-9) << where;
       if (std::abs(a.length - q.optimalLength) > 1e-3) ++differFromScenario;
     }
+    if (full)
+      std::cout << "[ map      ] " << mapFile << ": " << queries - queriesBefore << " queries agree"
+                << std::endl;
   }
   EXPECT_GT(queries, 0U);
   std::cout << "[ figures  ] " << GetParam() << ": " << maps.size() << " maps, " << queries
