@@ -131,7 +131,9 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path) {
       const bool horizontal = t < 2 * nh;
       const bool forward = (t & 1) != 0;
       const int dir = horizontal ? (forward ? kE : kW) : (forward ? kN : kS);
-      stops[t] = scanLine(grid, from[t], dir);
+      // From a lattice point of the path the scan walks past a corner there (counted below).
+      const detail::LineCrossing& c = horizontal ? pc.horizontal[t / 2] : pc.vertical[t / 2 - nh];
+      stops[t] = scanLine(grid, from[t], dir, (c.pos2 & 1) != 0);
     }
   };
   if (pool->size() > 1 && tasks >= 2 * threshold)
@@ -143,6 +145,11 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path) {
   std::vector<Vertex> vv;
   for (size_t t = 0; t < tasks; ++t)
     if (stops[t].corner) (t < 2 * nh ? vh : vv).push_back(stops[t].at);
+  for (const Vertex& v : corners)  // a corner at a scan's origin counts for both families
+    if (grid.isConvexCorner(v.x, v.y)) {
+      vh.push_back(v);
+      vv.push_back(v);
+    }
   std::sort(vh.begin(), vh.end());
   vh.erase(std::unique(vh.begin(), vh.end()), vh.end());
   std::sort(vv.begin(), vv.end());

@@ -23,9 +23,10 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Helpers: a naive scan, a small octile Dijkstra on the corner lattice, the brute-force optimum.
 
-ScanStop naiveScan(const Grid& g, Vertex v, int dir) {
+ScanStop naiveScan(const Grid& g, Vertex v, int dir, bool stopAtFrom) {
+  const Vertex from = v;
   while (true) {
-    if (g.isConvexCorner(v.x, v.y)) return {v, true};
+    if (g.isConvexCorner(v.x, v.y) && (stopAtFrom || v != from)) return {v, true};
     if (!canMove(g, v, dir)) return {v, false};
     v.x += kDirX[dir];
     v.y += kDirY[dir];
@@ -199,13 +200,15 @@ TEST(HvgScan, WordScanMatchesNaiveScanOnRandomGrids) {
       const Grid g = test::randomGrid(size, (size * 7) % 67 + 1, density, 1000 + size);
       for (int y = 0; y <= g.height(); ++y)
         for (int x = 0; x <= g.width(); ++x)
-          for (int dir : {kE, kN, kW, kS}) {
-            const ScanStop a = scanLine(g, Vertex{x, y}, dir);
-            const ScanStop b = naiveScan(g, Vertex{x, y}, dir);
-            ASSERT_EQ(a.at, b.at) << size << " " << density << " (" << x << "," << y << ") " << dir;
-            ASSERT_EQ(a.corner, b.corner);
-            ++checked;
-          }
+          for (int dir : {kE, kN, kW, kS})
+            for (bool stopAtFrom : {true, false}) {
+              const ScanStop a = scanLine(g, Vertex{x, y}, dir, stopAtFrom);
+              const ScanStop b = naiveScan(g, Vertex{x, y}, dir, stopAtFrom);
+              ASSERT_EQ(a.at, b.at) << size << " " << density << " (" << x << "," << y << ") "
+                                    << dir << " " << stopAtFrom;
+              ASSERT_EQ(a.corner, b.corner);
+              ++checked;
+            }
     }
   }
   EXPECT_GT(checked, 100000U);
@@ -216,7 +219,10 @@ TEST(HvgScan, HandMade) {
   const Grid g = gridFromRows({".....", "..@..", "....."});
   EXPECT_EQ(scanLine(g, {0, 1}, kE).at, (Vertex{2, 1}));
   EXPECT_TRUE(scanLine(g, {0, 1}, kE).corner);
-  EXPECT_EQ(scanLine(g, {2, 1}, kE).at, (Vertex{2, 1}));  // a corner at the origin counts
+  EXPECT_EQ(scanLine(g, {2, 1}, kE).at, (Vertex{2, 1}));         // a corner at the origin counts
+  EXPECT_EQ(scanLine(g, {2, 1}, kE, false).at, (Vertex{3, 1}));  // or is walked past
+  EXPECT_TRUE(scanLine(g, {2, 1}, kE, false).corner);
+  EXPECT_EQ(scanLine(g, {2, 0}, kN, false).at, (Vertex{2, 1}));
   EXPECT_EQ(scanLine(g, {0, 0}, kE).at, (Vertex{5, 0}));  // along the border to the end
   EXPECT_FALSE(scanLine(g, {0, 0}, kE).corner);
   EXPECT_EQ(scanLine(g, {2, 0}, kN).at, (Vertex{2, 1}));

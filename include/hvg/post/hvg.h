@@ -94,10 +94,11 @@ struct ScanStop {
 
 /// One scan: from lattice vertex `from` (inside [0, W] x [0, H]) along the lattice line in axis
 /// direction dir (kE, kN, kW or kS of lattice_moves.h), one lattice step at a time, until it
-/// reaches a convex corner (`from` included) or the next unit move is blocked. Word-level bit
-/// operations on the grid's rows or columns. Throws hvg::Error for a diagonal dir or a vertex
-/// outside the map.
-ScanStop scanLine(const Grid& grid, const Vertex& from, int dir);
+/// reaches a convex corner or the next unit move is blocked. A convex corner at `from` stops it
+/// only if stopAtFrom (the engine scans from a lattice point of the path with stopAtFrom = false
+/// and counts the point itself separately). Word-level bit operations on the grid's rows or
+/// columns. Throws hvg::Error for a diagonal dir or a vertex outside the map.
+ScanStop scanLine(const Grid& grid, const Vertex& from, int dir, bool stopAtFrom = true);
 
 /// One call: a temporary engine (and thread pool) for one path.
 HvgResult tautenPath(const Grid& grid, const Path& path, const HvgOptions& options = {});
