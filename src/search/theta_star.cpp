@@ -156,10 +156,16 @@ SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& go
       if (next.stamp == closed) continue;
       double g = cur.g + (isDiagonal(d) ? kSqrt2 : 1.0);
       uint32_t parent = e.state;
-      if (pp != e.state && wedgeEntered(n, pv.x - n.x, pv.y - n.y) == w &&
-          mayLeave(pp, n.x - pv.x, n.y - pv.y) && (lazy_ || lineOfSight(grid_, pv, n))) {
-        g = states_[pp].g + distance(pv, n);
-        parent = pp;
+      if (pp != e.state) {
+        const double viaParent = states_[pp].g + distance(pv, n);
+        // Neither choice can beat a state already this short (g(pp) + |pp n| is a lower bound
+        // of both), so skip the line-of-sight test.
+        if (next.stamp == open && !(viaParent < next.g)) continue;
+        if (wedgeEntered(n, pv.x - n.x, pv.y - n.y) == w && mayLeave(pp, n.x - pv.x, n.y - pv.y) &&
+            (lazy_ || lineOfSight(grid_, pv, n))) {
+          g = viaParent;
+          parent = pp;
+        }
       }
       if (next.stamp == open && !(g < next.g)) continue;
       next = {g, parent, open};
