@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <queue>
+#include <utility>
 #include <vector>
 
 #include "hvg/domain/lattice_moves.h"
@@ -30,8 +32,43 @@ bool tangentAllows(const GraphVertex& v, int p) {
   return v.tangent == 0 || p == 0 || p == v.tangent;
 }
 
+// An exact negative test: samples the segment a-b at the middles of the first few columns (rows
+// for a steep segment) from each end; a sample strictly inside a blocked cell proves the segment
+// invalid. Most segments between far-apart vertices fail here, near one of their ends.
+bool probeBlocked(const Grid& grid, const Vertex& a, const Vertex& b) {
+  int64_t dx = b.x - a.x;
+  int64_t dy = b.y - a.y;
+  if (dx == 0 || dy == 0) return false;
+  const bool steep = std::abs(dy) > std::abs(dx);
+  if (steep) std::swap(dx, dy);  // frame: major axis first
+  const int64_t major = std::abs(dx);
+  const int64_t sMajor = dx > 0 ? 1 : -1;
+  constexpr int64_t kProbes = 3;
+  for (int end = 0; end < 2; ++end) {
+    const Vertex& o = end == 0 ? a : b;
+    const int64_t om = steep ? o.y : o.x;
+    const int64_t on = steep ? o.x : o.y;
+    const int64_t dir = end == 0 ? sMajor : -sMajor;
+    const int64_t minor = end == 0 ? dy : -dy;
+    for (int64_t k = 0; k < kProbes && k < major; ++k) {
+      // Minor coordinate at major offset k + 1/2 from o: on + minor * (2k + 1) / (2 major).
+      const int64_t num = minor * (2 * k + 1);
+      const int64_t den = 2 * major;
+      if (num % den == 0) continue;  // on a lattice line: not inside a cell
+      const int64_t q = num / den - ((num % den) < 0 ? 1 : 0);
+      const int64_t cm = dir > 0 ? om + k : om - k - 1;
+      const int64_t cn = on + q;
+      const bool blocked = steep ? grid.blocked(static_cast<int>(cn), static_cast<int>(cm))
+                                 : grid.blocked(static_cast<int>(cm), static_cast<int>(cn));
+      if (blocked) return true;
+    }
+  }
+  return false;
+}
+
 bool visible(const Grid& grid, const GraphVertex& a, const GraphVertex& b) {
-  if (a.isLattice && b.isLattice) return lineOfSight(grid, a.lattice, b.lattice);
+  if (a.isLattice && b.isLattice)
+    return !probeBlocked(grid, a.lattice, b.lattice) && lineOfSight(grid, a.lattice, b.lattice);
   return lineOfSight(grid, a.pos, b.pos);
 }
 
@@ -70,7 +107,11 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> gval(states, inf);
   std::vector<double> h(n);
-  for (size_t i = 0; i < n; ++i) h[i] = distance(vertices[i].pos, vertices[1].pos);
+  for (size_t i = 0; i < n; ++i) {
+    const double dx = vertices[1].pos.x - vertices[i].pos.x;
+    const double dy = vertices[1].pos.y - vertices[i].pos.y;
+    h[i] = std::sqrt(dx * dx + dy * dy);
+  }
   std::vector<uint32_t> parent(states, std::numeric_limits<uint32_t>::max());
   std::vector<uint8_t> closed(states, 0);
   std::vector<uint8_t> decision(n, kSkip);
@@ -122,7 +163,7 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
           vState += static_cast<uint32_t>(w);
         }
         if (closed[vState]) continue;
-        const double ng = gu + std::hypot(dx, dy);
+        const double ng = gu + std::sqrt(dx * dx + dy * dy);
         if (ng >= gval[vState] || ng + h[vi] > bound || ng + h[vi] >= goalG) continue;
         ++tested;
         newG[vi] = ng;
