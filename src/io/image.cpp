@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -21,7 +22,7 @@ namespace hvg {
 namespace {
 
 constexpr long long kMaxSide = 1 << 20;      // Grid's limit
-constexpr long long kMaxPixels = 1LL << 31;  // keeps the decode buffers sane
+constexpr long long kMaxPixels = 1LL << 28;  // 16384^2: keeps the decode buffers sane
 
 std::string readFileBytes(const std::string& path) {
   std::error_code ec;
@@ -57,7 +58,7 @@ void checkSize(long long w, long long h, const std::string& name, int line, cons
     throw ParseError(name, line,
                      std::string(format) + " image " + std::to_string(w) + " x " +
                          std::to_string(h) + " is larger than the supported " +
-                         std::to_string(kMaxSide) + " per side / 2^31 pixels");
+                         std::to_string(kMaxSide) + " per side / 2^28 pixels");
 }
 
 // ---- PNG (libpng; errors leave libpng by longjmp into the small functions below, which hold no
@@ -142,6 +143,34 @@ bool pngReadRows(PngState* state, png_bytepp rows) {
   return true;
 }
 
+/// A bogus IHDR must not make us allocate gigabytes: deflate compresses at most ~1032:1, so the
+/// IDAT chunks must hold at least 1/1032 of the filtered rows.
+void checkPngDataSize(const std::string& bytes, const PngHeader& header, const std::string& name) {
+  size_t idat = 0;
+  for (size_t pos = 8; pos + 12 <= bytes.size();) {
+    const auto byte = [&](size_t i) {
+      return static_cast<size_t>(static_cast<unsigned char>(bytes[i]));
+    };
+    const size_t length =
+        byte(pos) << 24 | byte(pos + 1) << 16 | byte(pos + 2) << 8 | byte(pos + 3);
+    if (bytes.compare(pos + 4, 4, "IDAT") == 0) idat += length;
+    if (length > bytes.size() - pos - 12) break;
+    pos += 12 + length;
+  }
+  int fileChannels = 1;
+  if (header.colorType == PNG_COLOR_TYPE_GRAY_ALPHA) fileChannels = 2;
+  if (header.colorType == PNG_COLOR_TYPE_RGB) fileChannels = 3;
+  if (header.colorType == PNG_COLOR_TYPE_RGB_ALPHA) fileChannels = 4;
+  const double rowBytes =
+      1.0 + std::ceil(static_cast<double>(header.width) * fileChannels * header.bitDepth / 8.0);
+  const double raw = rowBytes * static_cast<double>(header.height);
+  if (static_cast<double>(idat) * 1032.0 + 64.0 < raw)
+    throw ParseError(name, 0,
+                     "truncated PNG data: " + std::to_string(idat) +
+                         " bytes of image data cannot hold " + std::to_string(header.width) +
+                         " x " + std::to_string(header.height) + " pixels");
+}
+
 GreyImage decodePng(const std::string& bytes, const std::string& name) {
   PngState state;
   state.source = {reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), 0};
@@ -153,6 +182,7 @@ GreyImage decodePng(const std::string& bytes, const std::string& name) {
   if (!pngReadHeader(&state, &header))
     throw ParseError(name, 0, "bad PNG header: " + pngMessage(state));
   checkSize(header.width, header.height, name, 0, "PNG");
+  checkPngDataSize(bytes, header, name);
   const int channels = header.channels;
   if (channels < 1 || channels > 4 ||
       header.rowBytes != static_cast<size_t>(header.width) * static_cast<size_t>(channels))
@@ -266,7 +296,6 @@ GreyImage decodePnm(const std::string& bytes, const std::string& name) {
   image.width = static_cast<int>(w);
   image.height = static_cast<int>(h);
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
-  image.grey.resize(n);
   const int channels = colour ? 3 : 1;
   // Sample value v in 0..maxval to 0..255, rounded to nearest.
   const auto scale = [maxval](long long v) {
@@ -281,7 +310,15 @@ GreyImage decodePnm(const std::string& bytes, const std::string& name) {
       image.grey[i] = static_cast<uint8_t>(scale(s[0]));
   };
   long long s[3] = {0, 0, 0};
+  // Nothing of the header's size is allocated before the data is known to be long enough: an
+  // ASCII sample takes at least one byte, a binary one exactly its size.
   if (ascii) {
+    const size_t rest = bytes.size() - std::min(bytes.size(), r.pos());
+    if (rest < n * static_cast<size_t>(channels))
+      throw ParseError(name, r.line(),
+                       "truncated pixel data: " + std::to_string(n) + " pixels cannot fit in the " +
+                           std::to_string(rest) + " bytes left");
+    image.grey.resize(n);
     for (size_t i = 0; i < n; ++i) {
       for (int c = 0; c < channels; ++c) {
         const std::string_view t = bitmap ? r.bitDigit() : r.token();
@@ -316,6 +353,7 @@ GreyImage decodePnm(const std::string& bytes, const std::string& name) {
       throw ParseError(name, 0,
                        "truncated pixel data: expected " + std::to_string(rowBytes * h) +
                            " bytes, found " + std::to_string(available));
+    image.grey.resize(n);
     for (size_t y = 0; y < static_cast<size_t>(h); ++y)
       for (size_t x = 0; x < static_cast<size_t>(w); ++x) {
         s[0] = (data[y * rowBytes + x / 8] >> (7 - x % 8)) & 1;
@@ -329,6 +367,7 @@ GreyImage decodePnm(const std::string& bytes, const std::string& name) {
     throw ParseError(name, 0,
                      "truncated pixel data: expected " + std::to_string(need) + " bytes, found " +
                          std::to_string(available));
+  image.grey.resize(n);
   for (size_t i = 0; i < n; ++i) {
     for (int c = 0; c < channels; ++c) {
       const size_t k = (i * static_cast<size_t>(channels) + static_cast<size_t>(c)) * sampleBytes;
@@ -378,9 +417,13 @@ bool endsWithMap(const std::string& path) {
 }  // namespace
 
 Grid readImageMap(const std::string& path, const ImageOptions& options) {
+  return decodeImageMap(readFileBytes(path), path, options);
+}
+
+Grid decodeImageMap(const std::string& bytes, const std::string& path,
+                    const ImageOptions& options) {
   if (options.threshold < 0 || options.threshold > 256)
     throw Error("image threshold " + std::to_string(options.threshold) + " must be in 0..256");
-  const std::string bytes = readFileBytes(path);
   GreyImage image;
   if (isPng(bytes))
     image = decodePng(bytes, path);

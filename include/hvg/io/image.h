@@ -21,6 +21,10 @@ struct ImageOptions {
 /// file (and the pixel or header field) when it cannot be decoded.
 Grid readImageMap(const std::string& path, const ImageOptions& options = {});
 
+/// Decodes a PNG, PGM or PPM held in memory (chosen by content); sourceName names it in errors.
+Grid decodeImageMap(const std::string& bytes, const std::string& sourceName,
+                    const ImageOptions& options = {});
+
 /// Reads any map file: .map (MovingAI), otherwise an image.
 Grid readMap(const std::string& path, const ImageOptions& options = {});
 
