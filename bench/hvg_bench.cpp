@@ -1,0 +1,300 @@
+// HVG benchmark: per map class, mean time of A* alone and of HVG alone (1 and 2 threads) on the
+// A* path, their ratio, the 2-thread speed-up and HVG length / A* length, all from one run.
+// Usage: hvg_bench [--csv FILE] [--per-map N] [--big N] [--classes street,random10,...,big2000]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hvg/domain/lattice_moves.h"
+#include "hvg/domain/random_map.h"
+#include "hvg/geometry/path_validator.h"
+#include "hvg/io/movingai.h"
+#include "hvg/post/hvg.h"
+#include "hvg/search/astar.h"
+#include "hvg/util/error.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+struct Query {
+  hvg::Vertex s;
+  hvg::Vertex g;
+};
+
+struct MapCase {
+  std::string name;
+  std::function<hvg::Grid()> load;
+  std::vector<Query> queries;  // empty: random far-apart queries are drawn
+};
+
+struct Row {
+  std::string cls;
+  size_t maps = 0;
+  size_t queries = 0;
+  size_t returnedInput = 0;
+  double astarMs = 0, hvg1Ms = 0, hvg2Ms = 0;
+  double scanMs = 0, graphMs = 0, searchMs = 0;
+  double lengthRatio = 0;  // sum of HVG / A* length
+  double vertices = 0, tested = 0, kept = 0, pathPoints = 0;
+  bool identical = true;
+  bool valid = true;
+};
+
+// The `count` longest queries of a scenario (the last buckets), lattice vertex = top-left corner.
+std::vector<Query> scenarioQueries(const std::string& scen, const hvg::Grid& grid, size_t count) {
+  std::vector<hvg::ScenarioQuery> all = hvg::readScenario(scen);
+  hvg::checkScenario(all, grid, scen);
+  std::vector<Query> out;
+  // Spread over the top buckets: every k-th of the last quarter, deterministic.
+  const size_t from =
+      all.size() - std::min(all.size(), std::max<size_t>(count * 5, all.size() / 4));
+  const size_t step = std::max<size_t>(1, (all.size() - from) / std::max<size_t>(count, 1));
+  for (size_t i = all.size(); i-- > from && out.size() < count;)
+    if ((all.size() - 1 - i) % step == 0)
+      out.push_back({{all[i].startX, all[i].startY}, {all[i].goalX, all[i].goalY}});
+  return out;
+}
+
+// The lattice vertices reachable from v by single moves (canMove; the pinch rule is ignored, so
+// a few may still be unreachable: such queries are skipped).
+std::vector<uint8_t> reachable(const hvg::Grid& grid, hvg::Vertex v, size_t* count) {
+  const size_t w = static_cast<size_t>(grid.width()) + 1;
+  std::vector<uint8_t> seen(w * (static_cast<size_t>(grid.height()) + 1), 0);
+  std::vector<hvg::Vertex> stack{v};
+  seen[static_cast<size_t>(v.y) * w + static_cast<size_t>(v.x)] = 1;
+  *count = 0;
+  while (!stack.empty()) {
+    const hvg::Vertex u = stack.back();
+    stack.pop_back();
+    ++*count;
+    for (int d = 0; d < 8; ++d) {
+      if (!hvg::canMove(grid, u, d)) continue;
+      const hvg::Vertex n{u.x + hvg::kDirX[d], u.y + hvg::kDirY[d]};
+      uint8_t& s = seen[static_cast<size_t>(n.y) * w + static_cast<size_t>(n.x)];
+      if (!s) {
+        s = 1;
+        stack.push_back(n);
+      }
+    }
+  }
+  return seen;
+}
+
+// Random free lattice points at least half the map's diagonal apart, in the component of a
+// vertex whose component holds at least a third of the vertices (fixed seed).
+std::vector<Query> randomQueries(const hvg::Grid& grid, size_t count, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto pick = [&] {
+    while (true) {
+      const hvg::Vertex v{static_cast<int32_t>(rng() % static_cast<uint64_t>(grid.width())),
+                          static_cast<int32_t>(rng() % static_cast<uint64_t>(grid.height()))};
+      if (grid.free(v.x, v.y)) return v;  // the vertex is the free cell's corner
+    }
+  };
+  const size_t w = static_cast<size_t>(grid.width()) + 1;
+  const size_t total = w * (static_cast<size_t>(grid.height()) + 1);
+  std::vector<uint8_t> comp;
+  for (int tries = 0; tries < 20; ++tries) {
+    size_t n = 0;
+    comp = reachable(grid, pick(), &n);
+    if (3 * n >= total) break;
+    comp.clear();
+  }
+  std::vector<Query> out;
+  if (comp.empty()) return out;
+  auto pickIn = [&] {
+    while (true) {
+      const hvg::Vertex v = pick();
+      if (comp[static_cast<size_t>(v.y) * w + static_cast<size_t>(v.x)]) return v;
+    }
+  };
+  const double minDist = 0.5 * std::hypot(grid.width(), grid.height());
+  while (out.size() < count) {
+    const hvg::Vertex a = pickIn();
+    const hvg::Vertex b = pickIn();
+    if (hvg::distance(a, b) >= minDist) out.push_back({a, b});
+  }
+  return out;
+}
+
+std::vector<std::string> listMaps(const std::string& dir, const std::string& prefix) {
+  std::vector<std::string> maps;
+  if (!fs::is_directory(dir)) return maps;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() > 4 && n.compare(n.size() - 4, 4, ".map") == 0 && n.rfind(prefix, 0) == 0)
+      maps.push_back(e.path().string());
+  }
+  std::sort(maps.begin(), maps.end());
+  return maps;
+}
+
+void runClass(const std::string& cls, const std::vector<std::string>& mapFiles,
+              const std::vector<std::pair<std::string, hvg::Grid>>& generated, size_t perMap,
+              hvg::HvgEngine& one, hvg::HvgEngine& two, std::vector<Row>& rows) {
+  Row row;
+  row.cls = cls;
+  auto runMap = [&](const std::string& label, const hvg::Grid& grid,
+                    const std::vector<Query>& queries, size_t limit) {
+    ++row.maps;
+    hvg::AStar astar(grid);
+    size_t done = 0;
+    for (const Query& q : queries) {
+      if (done == limit) break;
+      auto t = Clock::now();
+      const hvg::SearchResult sr = astar.search(q.s, q.g);
+      const double aMs = msSince(t);
+      if (!sr.found || sr.path.size() < 2) continue;
+      const hvg::Path input = hvg::toPath(sr.path);
+      t = Clock::now();
+      const hvg::HvgResult r1 = one.run(grid, input);
+      const double h1 = msSince(t);
+      t = Clock::now();
+      const hvg::HvgResult r2 = two.run(grid, input);
+      const double h2 = msSince(t);
+      if (r1.path.size() != r2.path.size() ||
+          !std::equal(r1.path.begin(), r1.path.end(), r2.path.begin()))
+        row.identical = false;
+      if (!hvg::validatePath(grid, r1.path).valid()) {
+        row.valid = false;
+        std::cerr << label << ": invalid HVG output\n";
+      }
+      ++row.queries;
+      ++done;
+      row.astarMs += aMs;
+      row.hvg1Ms += h1;
+      row.hvg2Ms += h2;
+      row.scanMs += r1.stats.scanMicros / 1000;
+      row.graphMs += r1.stats.graphMicros / 1000;
+      row.searchMs += r1.stats.searchMicros / 1000;
+      row.lengthRatio += r1.length / sr.length;
+      row.vertices += static_cast<double>(r1.stats.graphVertices);
+      row.tested += static_cast<double>(r1.stats.edgesTested);
+      row.kept += static_cast<double>(r1.stats.edgesKept);
+      row.pathPoints += static_cast<double>(input.size());
+      row.returnedInput += r1.stats.returnedInput ? 1 : 0;
+    }
+  };
+  for (const std::string& file : mapFiles) {
+    const hvg::Grid grid = hvg::readMovingAiMap(file);
+    runMap(file, grid, scenarioQueries(file + ".scen", grid, perMap), perMap);
+  }
+  // Twice as many random queries as needed: a few are cut off by the pinch rule (A* finds none).
+  for (const auto& [label, grid] : generated)
+    runMap(label, grid, randomQueries(grid, 2 * perMap, 7), perMap);
+  if (row.queries) rows.push_back(row);
+  std::cerr << "done " << cls << " (" << row.queries << " queries)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string csv;
+  size_t perMap = 4;
+  size_t big = 4;
+  std::string classes = "street,random10,random20,random30,random40,big2000,big4000";
+  std::string mapsDir = HVG_SHARED_MAPS_DIR;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--csv")
+      csv = next();
+    else if (a == "--per-map")
+      perMap = std::stoul(next());
+    else if (a == "--big")
+      big = std::stoul(next());
+    else if (a == "--classes")
+      classes = next();
+    else if (a == "--maps")
+      mapsDir = next();
+    else {
+      std::cerr << "usage: hvg_bench [--csv FILE] [--per-map N] [--big N] [--classes LIST] "
+                   "[--maps DIR]\n";
+      return a == "--help" ? 0 : 2;
+    }
+  }
+  auto wants = [&](const std::string& c) {
+    return ("," + classes + ",").find("," + c + ",") != std::string::npos;
+  };
+
+  hvg::HvgOptions o1;
+  o1.threads = 1;
+  hvg::HvgOptions o2;
+  o2.threads = 2;
+  hvg::HvgEngine one(o1);
+  hvg::HvgEngine two(o2);
+  std::vector<Row> rows;
+  try {
+    if (wants("street"))
+      runClass("street512", listMaps(mapsDir + "/street/512", ""), {}, perMap, one, two, rows);
+    for (int d : {10, 20, 30, 40})
+      if (wants("random" + std::to_string(d)))
+        runClass("random512-" + std::to_string(d),
+                 listMaps(mapsDir + "/random", "random512-" + std::to_string(d) + "-"), {}, perMap,
+                 one, two, rows);
+    for (int size : {2000, 4000}) {
+      if (!wants("big" + std::to_string(size))) continue;
+      std::vector<std::pair<std::string, hvg::Grid>> gen;
+      gen.emplace_back(hvg::randomMapName(size, 40, 0), hvg::randomMap(size, size, 0.40, 0));
+      runClass("random" + std::to_string(size) + "-40", {}, gen, big, one, two, rows);
+    }
+  } catch (const hvg::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+
+  std::printf("%-16s %5s %6s %9s %9s %9s %8s %8s %9s %8s %8s %8s %5s %s\n", "class", "maps",
+              "query", "A*_ms", "hvg1_ms", "hvg2_ms", "hvg/A*", "2T_gain", "len/A*", "|V|", "tests",
+              "kept", "fallb", "same/valid");
+  std::ostringstream out;
+  out << "class,maps,queries,astar_ms,hvg1_ms,hvg2_ms,hvg1_over_astar,speedup_2t,"
+         "length_ratio,scan_ms,graph_ms,search_ms,input_points,vertices,edges_tested,edges_kept,"
+         "returned_input,identical,valid\n";
+  for (const Row& r : rows) {
+    const double q = static_cast<double>(r.queries);
+    std::printf(
+        "%-16s %5zu %6zu %9.3f %9.3f %9.3f %8.4f %8.3f %9.5f %8.1f %8.0f %8.0f %5zu %s/%s\n",
+        r.cls.c_str(), r.maps, r.queries, r.astarMs / q, r.hvg1Ms / q, r.hvg2Ms / q,
+        r.hvg1Ms / r.astarMs, r.hvg1Ms / r.hvg2Ms, r.lengthRatio / q, r.vertices / q, r.tested / q,
+        r.kept / q, r.returnedInput, r.identical ? "yes" : "NO", r.valid ? "yes" : "NO");
+    out << r.cls << ',' << r.maps << ',' << r.queries << ',' << r.astarMs / q << ',' << r.hvg1Ms / q
+        << ',' << r.hvg2Ms / q << ',' << r.hvg1Ms / r.astarMs << ',' << r.hvg1Ms / r.hvg2Ms << ','
+        << r.lengthRatio / q << ',' << r.scanMs / q << ',' << r.graphMs / q << ',' << r.searchMs / q
+        << ',' << r.pathPoints / q << ',' << r.vertices / q << ',' << r.tested / q << ','
+        << r.kept / q << ',' << r.returnedInput << ',' << (r.identical ? 1 : 0) << ','
+        << (r.valid ? 1 : 0) << '\n';
+  }
+  if (!csv.empty()) {
+    std::ofstream f(csv);
+    if (!f) {
+      std::cerr << "cannot write " << csv << "\n";
+      return 1;
+    }
+    f << out.str();
+  }
+  bool ok = true;
+  for (const Row& r : rows) ok = ok && r.identical && r.valid;
+  return ok ? 0 : 1;
+}
