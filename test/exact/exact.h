@@ -3,7 +3,9 @@
 // predicates and written independently of the engine's line of sight. See docs/testing.md.
 #pragma once
 
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
@@ -35,5 +37,43 @@ ExactPath globalShortestPath(const Grid& grid, const Point& s, const Point& g);
 /// cells and the outside): sleeve of a constrained Delaunay triangulation of the obstacle
 /// boundaries, then the funnel algorithm. Throws hvg::Error if path is not valid.
 ExactPath homotopicShortestPath(const Grid& grid, const Path& path);
+
+/// homotopicShortestPath with the triangulation built once for many paths on one grid (the grid
+/// must outlive the oracle and not change).
+class HomotopicOracle {
+ public:
+  explicit HomotopicOracle(const Grid& grid);
+  ~HomotopicOracle();
+  HomotopicOracle(const HomotopicOracle&) = delete;
+  HomotopicOracle& operator=(const HomotopicOracle&) = delete;
+  ExactPath shortest(const Path& path);
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hvg::exact
+
+namespace hvg::exact {
+
+/// An independent homotopy invariant: every obstacle (8-connected group of blocked cells) gets a
+/// ray from the centre of its first cell, upwards with slope 2^20 (so rays never meet lattice
+/// points or each other); a path's word is the sequence of signed ray crossings, reduced. Two
+/// paths with the same ends are homotopic iff their words are equal. Returns false (word left
+/// empty) if a path point lies exactly on a ray, which only non-lattice points can.
+class HomotopyWord {
+ public:
+  explicit HomotopyWord(const Grid& grid);
+  bool word(const Path& path, std::vector<int>& out) const;
+  size_t obstacles() const { return rays_.size(); }
+
+ private:
+  struct Ray {
+    Point from;
+    Point to;
+  };
+  std::vector<Ray> rays_;
+};
 
 }  // namespace hvg::exact

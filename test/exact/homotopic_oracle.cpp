@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -332,6 +333,15 @@ ExactPath Oracle::run(const Path& input) {
 }
 
 }  // namespace
+
+class HomotopicOracle::Impl : public Oracle {
+ public:
+  using Oracle::Oracle;
+};
+
+HomotopicOracle::HomotopicOracle(const Grid& grid) : impl_(std::make_unique<Impl>(grid)) {}
+HomotopicOracle::~HomotopicOracle() = default;
+ExactPath HomotopicOracle::shortest(const Path& path) { return impl_->run(path); }
 
 ExactPath homotopicShortestPath(const Grid& grid, const Path& path) {
   Oracle oracle(grid);

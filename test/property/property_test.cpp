@@ -1,0 +1,116 @@
+// The property suite: random maps 8x8 to 64x64, densities 10-45 %, random start and goal, paths
+// from A*, weighted A* (w = 3), JPS, random detours (loops included), their turning points and
+// non-lattice variants. For every path: global <= HVG <= homotopic <= length(P), HVG valid and
+// the same for 1, 2 and 8 threads. HVG_SOAK=N runs N instances in the Soak test.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <string>
+
+#include "exact.h"
+#include "hvg/geometry/path_validator.h"
+#include "hvg/search/astar.h"
+#include "hvg/search/jps.h"
+#include "path_gen.h"
+#include "property_check.h"
+#include "support/test_support.h"
+
+namespace hvg::test {
+namespace {
+
+// Runs instances [first, first + count) with sizes in [minSize, maxSize]; returns the stats.
+PropertyStats runInstances(uint64_t first, size_t count, int minSize, int maxSize) {
+  PropertyStats stats;
+  Engines engines;
+  size_t reported = 0;
+  for (uint64_t seed = first; seed < first + count; ++seed) {
+    std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + 17);
+    const int span = maxSize - minSize + 1;
+    const int w = minSize + static_cast<int>(rng() % static_cast<uint64_t>(span));
+    const int h = minSize + static_cast<int>(rng() % static_cast<uint64_t>(span));
+    const double density = 0.10 + 0.35 * static_cast<double>(rng() % 1001) / 1000.0;
+    const Grid grid = randomGrid(w, h, density, seed);
+    if (grid.freeCount() == 0) continue;
+    const Vertex s = randomFreeVertex(grid, rng);
+    const Vertex g = randomFreeVertex(grid, rng);
+    const exact::ExactPath global = exact::globalShortestPath(grid, toPoint(s), toPoint(g));
+    const auto reference = latticeAStar(grid, s, g);
+    EXPECT_EQ(global.found, reference.has_value()) << gridText(grid);
+    if (!global.found) {
+      ++stats.unreachable;
+      continue;
+    }
+    ++stats.instances;
+    exact::HomotopicOracle homotopic(grid);
+    const exact::HomotopyWord words(grid);
+    std::vector<std::pair<std::string, Path>> paths;
+    AStar astar(grid, 1.0);
+    AStar wastar(grid, 3.0);
+    JumpPointSearch jps(grid);
+    for (GridSearch* search : {static_cast<GridSearch*>(&astar), static_cast<GridSearch*>(&wastar),
+                               static_cast<GridSearch*>(&jps)}) {
+      const SearchResult r = search->search(s, g);
+      EXPECT_TRUE(r.found) << search->name() << " found no path\n" << gridText(grid);
+      if (!r.found) continue;
+      EXPECT_TRUE(validatePath(grid, r.path).valid()) << search->name() << "\n" << gridText(grid);
+      paths.emplace_back(search->name(), toPath(r.path));
+      paths.emplace_back(std::string(search->name()) + "-turns", turningPoints(toPath(r.path)));
+    }
+    if (auto d = randomDetour(grid, s, g, 1 + static_cast<int>(rng() % 3), rng)) {
+      paths.emplace_back("detour", *d);
+      paths.emplace_back("detour-turns", turningPoints(*d));
+      paths.emplace_back("detour-cut", cutCorners(grid, *d, rng));
+    }
+    if (auto d = nonLatticeDetour(grid, s, g, 1 + static_cast<int>(rng() % 2), rng))
+      paths.emplace_back("nonlattice", *d);
+    if (!paths.empty())
+      paths.emplace_back("search-cut", cutCorners(grid, paths.front().second, rng));
+    for (const auto& [name, path] : paths) {
+      const std::string failure = checkPath(grid, path, global, homotopic, words, engines, stats,
+                                            name + ", seed " + std::to_string(seed));
+      if (!failure.empty() && reported++ < 5)
+        ADD_FAILURE() << failure;
+      else if (!failure.empty())
+        std::cerr << failure;
+    }
+  }
+  return stats;
+}
+
+void report(const char* name, const PropertyStats& stats) {
+  std::cout << "[property " << name << "] " << stats.summary() << std::endl;
+  EXPECT_EQ(stats.failures, 0u) << stats.summary();
+}
+
+TEST(Property, SmallMaps) {
+  const PropertyStats s = runInstances(1, 1500, 8, 24);
+  report("small", s);
+  EXPECT_GT(s.instances, 1000u);
+}
+
+TEST(Property, MediumMaps) {
+  const PropertyStats s = runInstances(100001, 300, 25, 44);
+  report("medium", s);
+  EXPECT_GT(s.instances, 150u);
+}
+
+TEST(Property, LargeMaps) {
+  const PropertyStats s = runInstances(200001, 100, 45, 64);
+  report("large", s);
+  EXPECT_GT(s.instances, 40u);
+}
+
+TEST(Property, Soak) {
+  const char* env = std::getenv("HVG_SOAK");
+  if (!env) GTEST_SKIP() << "set HVG_SOAK=N to run N instances (sizes 8..64)";
+  const size_t n = std::strtoull(env, nullptr, 10);
+  const char* first = std::getenv("HVG_SOAK_FIRST");
+  const PropertyStats s =
+      runInstances(first ? std::strtoull(first, nullptr, 10) : 1000001, n, 8, 64);
+  report("soak", s);
+}
+
+}  // namespace
+}  // namespace hvg::test
