@@ -15,7 +15,7 @@
 // random maps (sizes 1..24 x 1..24 including 24 x 24, 1 x N and N x 1; densities 0, 5, ..., 50 %)
 // and of 40 pinch-rich maps (perturbed checkerboards); then random points with dyadic coordinates
 // (k / 8) and random doubles (near and off the lattice, some outside the map) on smaller maps,
-// decided with exact GMP rationals.
+// decided with exact GMP rationals; and lattice segments reaching outside the map.
 #include <gtest/gtest.h>
 
 #include <boost/multiprecision/gmp.hpp>
@@ -333,6 +333,28 @@ TEST(LineOfSightBrute, EveryLatticePairOfPinchMaps) {
               tally.pairs, tally.invalidA, tally.invalidB);
   EXPECT_EQ(tally.failures, 0);
   EXPECT_GT(tally.invalidB, 0);
+}
+
+TEST(LineOfSightBrute, LatticeEndpointsAroundTheMap) {
+  // Every pair of vertices in [-1, W + 1] x [-1, H + 1]: segments leaving the map (validity only)
+  // and segments along the border from outside corners.
+  Tally tally;
+  for (int m = 0; m < 30; ++m) {
+    const int w = 1 + m % 7;
+    const int h = 1 + (m * 3) % 8;
+    const Grid g = test::randomGrid(w, h, 0.03 * (m % 10), 300 + static_cast<uint64_t>(m));
+    std::vector<Vertex> vs;
+    for (int y = -1; y <= h + 1; ++y)
+      for (int x = -1; x <= w + 1; ++x) vs.push_back({x, y});
+    for (size_t i = 0; i < vs.size(); ++i)
+      for (size_t j = i + 1; j < vs.size(); ++j)
+        compare(g, vs[i], vs[j], QPoint<SmallQ>{vs[i].x, vs[i].y}, QPoint<SmallQ>{vs[j].x, vs[j].y},
+                true, tally);
+  }
+  std::printf("[ info ] 30 maps, %lld lattice segments around the map (%lld leave it)\n",
+              tally.pairs, tally.outside);
+  EXPECT_EQ(tally.failures, 0);
+  EXPECT_GT(tally.outside, 0);
 }
 
 TEST(LineOfSightBrute, DyadicEndpoints) {
