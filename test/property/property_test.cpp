@@ -26,6 +26,9 @@ PropertyStats runInstances(uint64_t first, size_t count, int minSize, int maxSiz
   Engines engines;
   size_t reported = 0;
   for (uint64_t seed = first; seed < first + count; ++seed) {
+    if (count >= 5000 && seed > first && (seed - first) % 1000 == 0)
+      std::cout << "[property progress " << seed - first << "/" << count << "] " << stats.summary()
+                << std::endl;
     std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + 17);
     const int span = maxSize - minSize + 1;
     const int w = minSize + static_cast<int>(rng() % static_cast<uint64_t>(span));

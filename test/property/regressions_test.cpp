@@ -75,5 +75,34 @@ TEST(Regression, HvgUTurnMinimal) {
   expectProperties(rows, {{6, 8}, {7, 8}, {7, 6.83}, {7, 6.43}, {7, 8}, {6, 8}});
 }
 
+// HVG (engine of 3abb4f9's day, before its later fixes): longer than the shortest path in the
+// input's own class, which here is the global optimum (seed 14 of Property.SmallMaps, wastar and
+// jps paths).
+TEST(Regression, HvgMissedTheOptimumOfItsClass) {
+  const std::vector<std::string> rows{
+      ".@@....@...........", ".........@.....@...", "..@..@....@.@@.....", "@..........@@@.@...",
+      "@...@@..@.......@..", ".............@.....", ".@..@.@......@.@.@.", "...@@..........@...",
+      "@.@@..@..@...@.@@.@", "@.....@..@.........", "@......@...@.....@.", ".....@......@@.....",
+      "@..............@@@.", ".......@..@@@@.....", ".@......@.@........"};
+  expectProperties(rows, {{18, 4}, {16, 6}, {15, 6}, {8, 13}, {3, 13}});
+  expectProperties(rows, {{18, 4}, {16, 6}, {15, 6}, {10, 11}, {5, 11}, {3, 13}});
+  expectProperties(rows, {{18, 4},
+                          {17, 5},
+                          {16, 6},
+                          {15, 6},
+                          {14, 7},
+                          {13, 8},
+                          {12, 9},
+                          {11, 10},
+                          {10, 11},
+                          {9, 11},
+                          {8, 11},
+                          {7, 11},
+                          {6, 11},
+                          {5, 11},
+                          {4, 12},
+                          {3, 13}});
+}
+
 }  // namespace
 }  // namespace hvg::test
