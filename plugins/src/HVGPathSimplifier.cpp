@@ -129,6 +129,36 @@ namespace ompl
             return true;
         }
 
+        bool HVGPathSimplifier::hvgWithShortcuts(PathGeometric &path)
+        {
+            const base::GridMapPtr map = getGridMap();
+            if (!map || path.getStateCount() < 2)
+                return hvg(path);
+            const hvg::PathCheck check = hvg::validatePath(map->getGrid(), map->cellPath(path));
+            if (!check.valid())
+                return hvg(path);  // warns and leaves it
+
+            const double inputLength = map->planarLength(path);
+            PathGeometric taut(path);
+            hvg(taut);
+            const hvg::HvgStats tautStats = lastStats_;
+            PathGeometric shortcut(path);
+            simplifyMax(shortcut);
+            bool useShortcut = false;
+            if (hvg::validatePath(map->getGrid(), map->cellPath(shortcut)).valid())
+            {
+                hvg(shortcut);
+                useShortcut = map->planarLength(shortcut) < map->planarLength(taut);
+            }
+            if (!useShortcut)
+                lastStats_ = tautStats;
+            PathGeometric &best = useShortcut ? shortcut : taut;
+            if (!(map->planarLength(best) < inputLength))
+                return false;
+            path = best;
+            return true;
+        }
+
         bool simplifySolutionWithHVG(SimpleSetup &ss, const base::GridMapPtr &map, hvg::HvgStats *stats)
         {
             const base::ProblemDefinitionPtr &pdef = ss.getProblemDefinition();

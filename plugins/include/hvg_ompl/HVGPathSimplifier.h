@@ -54,6 +54,16 @@ namespace ompl
                 rounding ever make it invalid, the input is kept (with a warning). */
             bool hvg(PathGeometric &path);
 
+            /** \brief hvg() is optimal within the input's homotopy class, but OMPL's shortcutting may
+                leave that class for a shorter one (when a shortcut jumps over an obstacle the
+                input winds around). This runs hvg() on a copy of \e path and on a copy first
+                simplified by simplifyMax(), and keeps the shorter valid result (x-y length): the
+                result is never longer than simplifyMax() alone nor than hvg() alone. Returns true
+                if the path changed; an invalid input is left untouched (with a warning). The
+                simplifyMax() copy is used only if it passes the exact grid check (it may not, if
+                the SpaceInformation uses OMPL's sampling motion validator). */
+            bool hvgWithShortcuts(PathGeometric &path);
+
             /** \brief The statistics of the last hvg() call that ran the engine. */
             const hvg::HvgStats &lastStats() const
             {

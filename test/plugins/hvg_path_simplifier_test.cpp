@@ -1,0 +1,283 @@
+// HVGPathSimplifier: on RRTConnect paths over MovingAI maps (RealVector(2) and SE2), the HVG
+// result is valid under the exact checker and never longer than simplifyMax on the same path,
+// unless simplifyMax left the path's homotopy class (which the test then proves); hand cases for
+// invalid input, grid paths, yaw, the world frame and simplifySolutionWithHVG.
+#include <gtest/gtest.h>
+
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hvg/geometry/path_validator.h"
+#include "hvg/io/movingai.h"
+#include "hvg/post/hvg.h"
+#include "hvg/search/planners.h"
+#include "hvg_ompl/GridMap.h"
+#include "hvg_ompl/GridSetup.h"
+#include "hvg_ompl/HVGPathSimplifier.h"
+#include "support/test_support.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+void setState(const ob::GridMapPtr& map, const og::SimpleSetupPtr& ss, ob::State* s, hvg::Point p,
+              double yaw = 0.0) {
+  const ob::StateSpace* space = ss->getStateSpace().get();
+  if (space->getType() == ob::STATE_SPACE_SE2) s->as<ob::SE2StateSpace::StateType>()->setYaw(yaw);
+  map->setCellPoint(space, s, p);
+}
+
+// A path through the given cell points.
+og::PathGeometric makePath(const ob::GridMapPtr& map, const og::SimpleSetupPtr& ss,
+                           const std::vector<hvg::Point>& points) {
+  og::PathGeometric path(ss->getSpaceInformation());
+  ob::State* s = ss->getSpaceInformation()->allocState();
+  for (const hvg::Point& p : points) {
+    setState(map, ss, s, p, 0.1 * static_cast<double>(path.getStateCount()));
+    path.append(s);
+  }
+  ss->getSpaceInformation()->freeState(s);
+  return path;
+}
+
+class SimplifierOnMaps : public ::testing::TestWithParam<og::GridSpaceType> {
+ protected:
+  static void SetUpTestSuite() {
+    ompl::RNG::setSeed(42);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(Spaces, SimplifierOnMaps,
+                         ::testing::Values(og::GRID_SPACE_REAL_VECTOR_2, og::GRID_SPACE_SE2),
+                         [](const ::testing::TestParamInfo<og::GridSpaceType>& param) {
+                           return param.param == og::GRID_SPACE_SE2 ? std::string("SE2")
+                                                                    : std::string("RealVector2");
+                         });
+
+TEST_P(SimplifierOnMaps, RrtConnectPathsBecomeValidAndBeatSimplifyMaxWithinTheirClass) {
+  if (!hvg::test::haveSharedMaps())
+    GTEST_SKIP() << "no shared maps at " << hvg::test::sharedMapsDir();
+  const std::vector<std::string> maps = {
+      "street/256/Berlin_0_256.map", "street/256/Paris_1_256.map", "street/512/Denver_2_512.map",
+      "random/random512-10-0.map", "bg512/AR0011SR.map"};
+  constexpr int kQueriesPerMap = 4;
+  int solved = 0;
+  int strictlyShorter = 0;
+  int otherClass = 0;
+  int combinedBetter = 0;
+  double sumGainVsMax = 0.0;    // relative to simplifyMax
+  double sumGainVsInput = 0.0;  // relative to RRTConnect's raw path
+  for (const std::string& name : maps) {
+    const std::string file = hvg::test::sharedMapsDir() + "/" + name;
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    auto map = std::make_shared<ob::GridMap>(hvg::readMovingAiMap(file));
+    const std::vector<hvg::ScenarioQuery> queries = hvg::readScenario(file + ".scen");
+    auto ss = og::makeGridSimpleSetup(map, GetParam());
+    ss->setPlanner(std::make_shared<og::RRTConnect>(ss->getSpaceInformation()));
+    og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+    og::PathSimplifier reference(ss->getSpaceInformation());
+    for (int k = 0; k < kQueriesPerMap; ++k) {
+      // Long queries (the last buckets), cell centres: off the lattice on purpose.
+      const hvg::ScenarioQuery& q = queries[queries.size() - 1 - static_cast<size_t>(k) * 7];
+      ob::ScopedState<> start(ss->getStateSpace());
+      ob::ScopedState<> goal(ss->getStateSpace());
+      setState(map, ss, start.get(), {q.startX + 0.5, q.startY + 0.5}, 0.5);
+      setState(map, ss, goal.get(), {q.goalX + 0.5, q.goalY + 0.5}, -2.0);
+      ss->clear();
+      ss->setStartAndGoalStates(start, goal);
+      if (ss->solve(1.0) != ob::PlannerStatus::EXACT_SOLUTION) {
+        std::cout << "[ unsolved ] " << name << " line " << q.line << "\n";
+        continue;
+      }
+      ++solved;
+      const og::PathGeometric raw = ss->getSolutionPath();
+      ASSERT_TRUE(hvg::validatePath(map->getGrid(), map->cellPath(raw)).valid());
+
+      og::PathGeometric viaHvg = raw;
+      og::PathGeometric viaMax = raw;
+      simplifier.hvg(viaHvg);
+      reference.simplifyMax(viaMax);
+      const hvg::PathCheck check = hvg::validatePath(map->getGrid(), map->cellPath(viaHvg));
+      EXPECT_TRUE(check.valid()) << name << " query line " << q.line << ": " << check.message;
+      EXPECT_TRUE(ss->getSpaceInformation()->equalStates(viaHvg.getState(0), raw.getState(0)));
+      EXPECT_TRUE(ss->getSpaceInformation()->equalStates(viaHvg.getStates().back(),
+                                                         raw.getState(raw.getStateCount() - 1)));
+      EXPECT_TRUE(viaHvg.check());  // OMPL's own check, with the exact motion validator
+
+      const double lHvg = map->planarLength(viaHvg);
+      const double lMax = map->planarLength(viaMax);
+      const double lRaw = map->planarLength(raw);
+      EXPECT_LE(lHvg, lRaw + 1e-9);
+      if (lHvg > lMax + 1e-9) {
+        // Only possible if simplifyMax's shortcuts left the input's homotopy class: the taut
+        // path of a class is unique, so tautening simplifyMax's path must then give a different,
+        // shorter length.
+        og::PathGeometric tautMax = viaMax;
+        simplifier.hvg(tautMax);
+        EXPECT_LT(map->planarLength(tautMax), lHvg - 1e-9) << name << " query line " << q.line;
+        ++otherClass;
+      }
+      if (lHvg < lMax - 1e-9) ++strictlyShorter;
+      sumGainVsMax += (lMax - lHvg) / lMax;
+      sumGainVsInput += (lRaw - lHvg) / lRaw;
+
+      // The combination is never longer than hvg() alone (nor than its own simplifyMax run,
+      // which draws other random shortcuts than `reference` did, so it is not compared here).
+      og::PathGeometric combined = raw;
+      simplifier.hvgWithShortcuts(combined);
+      EXPECT_TRUE(hvg::validatePath(map->getGrid(), map->cellPath(combined)).valid());
+      const double lCombined = map->planarLength(combined);
+      EXPECT_LE(lCombined, lHvg + 1e-9) << name << " query line " << q.line;
+      if (lCombined < lHvg - 1e-9) ++combinedBetter;
+    }
+  }
+  ASSERT_GT(solved, 0);
+  std::cout << "[ figures  ] " << solved
+            << " RRTConnect paths; hvg strictly shorter than simplifyMax on " << strictlyShorter
+            << ", longer on " << otherClass << " (simplifyMax left the homotopy class); mean gain "
+            << 100.0 * sumGainVsMax / solved << "% of simplifyMax's length, "
+            << 100.0 * sumGainVsInput / solved
+            << "% of the raw path's; hvgWithShortcuts beat hvg on " << combinedBetter << "\n";
+  RecordProperty("solved", solved);
+  RecordProperty("strictly_shorter_than_simplifyMax", strictlyShorter);
+  RecordProperty("simplifyMax_left_the_class", otherClass);
+}
+
+class SimplifierHand : public ::testing::Test {
+ protected:
+  // A 6 x 5 map with a wall: cells x = 2..3 of rows 1..4 blocked (y = 0 first).
+  ob::GridMapPtr map = std::make_shared<ob::GridMap>(
+      hvg::gridFromRows({"......", "..@@..", "..@@..", "..@@..", "..@@.."}));
+};
+
+TEST_F(SimplifierHand, InvalidInputIsLeftUntouched) {
+  auto ss = og::makeGridSimpleSetup(map);
+  og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+  og::PathGeometric path = makePath(map, ss, {{0.5, 3.5}, {5.5, 3.5}});  // through the wall
+  const og::PathGeometric before = path;
+  EXPECT_FALSE(simplifier.hvg(path));
+  ASSERT_EQ(path.getStateCount(), before.getStateCount());
+  for (unsigned i = 0; i < path.getStateCount(); ++i)
+    EXPECT_TRUE(ss->getSpaceInformation()->equalStates(path.getState(i), before.getState(i)));
+  // Too short to simplify.
+  og::PathGeometric one = makePath(map, ss, {{0.5, 3.5}});
+  EXPECT_FALSE(simplifier.hvg(one));
+  EXPECT_EQ(one.getStateCount(), 1u);
+}
+
+TEST_F(SimplifierHand, WithoutAGridItWarnsAndReturnsFalse) {
+  auto space = map->makeRealVectorStateSpace();
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  og::HVGPathSimplifier simplifier(si);
+  EXPECT_EQ(simplifier.getGridMap(), nullptr);
+  og::PathGeometric path(si);
+  ob::ScopedState<> s(space);
+  s[0] = 0.5;
+  s[1] = 0.5;
+  path.append(s.get());
+  s[0] = 5.5;
+  path.append(s.get());
+  EXPECT_FALSE(simplifier.hvg(path));
+  // With the map passed explicitly it works.
+  og::HVGPathSimplifier withMap(si, map);
+  og::PathGeometric detour = path;
+  detour.getStates().insert(detour.getStates().begin() + 1, si->cloneState(detour.getState(0)));
+  detour.getState(1)->as<ob::RealVectorStateSpace::StateType>()->values[1] = 0.2;
+  EXPECT_TRUE(withMap.hvg(detour));
+  EXPECT_EQ(detour.getStateCount(), 2u);
+}
+
+TEST_F(SimplifierHand, GridPathGivesTheEnginesResult) {
+  auto ss = og::makeGridSimpleSetup(map);
+  auto search = hvg::makeSearch("astar", map->getGrid());
+  const hvg::SearchResult r = search->search({0, 4}, {6, 4});
+  ASSERT_TRUE(r.found);
+  og::PathGeometric path = makePath(map, ss, hvg::toPath(r.path));
+  og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+  EXPECT_TRUE(simplifier.hvg(path));
+  const hvg::HvgResult expected = hvg::tautenPath(map->getGrid(), hvg::toPath(r.path));
+  const std::vector<hvg::Point> got = map->cellPath(path);
+  EXPECT_EQ(got.size(), expected.path.size());
+  EXPECT_NEAR(hvg::pathLength(got), expected.length, 1e-12);
+  // Around the wall's bottom: (0,4) -> (2,1) -> (4,1) -> (6,4).
+  EXPECT_NEAR(hvg::pathLength(got), 2.0 * std::hypot(2.0, 3.0) + 2.0, 1e-12);
+  EXPECT_GT(simplifier.lastStats().graphVertices, 0u);
+  // Already taut: unchanged.
+  EXPECT_FALSE(simplifier.hvg(path));
+}
+
+TEST_F(SimplifierHand, SE2EndsKeepTheirYawAndYawModesApply) {
+  auto ss = og::makeGridSimpleSetup(map, og::GRID_SPACE_SE2);
+  const std::vector<hvg::Point> points = {{0.5, 4.5}, {0.5, 0.5}, {5.5, 0.5}, {5.5, 4.5}};
+  og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+  for (const auto mode : {ob::GridMap::YAW_INTERPOLATE, ob::GridMap::YAW_ALONG_SEGMENT}) {
+    map->setYawMode(mode);
+    og::PathGeometric path = makePath(map, ss, points);
+    const double yaw0 = path.getState(0)->as<ob::SE2StateSpace::StateType>()->getYaw();
+    const double yaw1 = path.getStates().back()->as<ob::SE2StateSpace::StateType>()->getYaw();
+    ASSERT_TRUE(simplifier.hvg(path));
+    ASSERT_GE(path.getStateCount(), 3u);
+    EXPECT_EQ(path.getState(0)->as<ob::SE2StateSpace::StateType>()->getYaw(), yaw0);
+    EXPECT_EQ(path.getStates().back()->as<ob::SE2StateSpace::StateType>()->getYaw(), yaw1);
+    const auto* s = path.getState(1)->as<ob::SE2StateSpace::StateType>();
+    const auto* t = path.getState(2)->as<ob::SE2StateSpace::StateType>();
+    if (mode == ob::GridMap::YAW_ALONG_SEGMENT)
+      EXPECT_NEAR(s->getYaw(), std::atan2(t->getY() - s->getY(), t->getX() - s->getX()), 1e-12);
+    else
+      EXPECT_GT(std::fabs(std::remainder(s->getYaw() - yaw0, 2 * M_PI)), 0.0);
+  }
+}
+
+TEST(SimplifierWorldFrame, FineResolutionPathsWrapCornersExactly) {
+  ompl::RNG::setSeed(7);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // 0.1 m cells with an odd origin: corners only survive the world round trip thanks to the snap.
+  const hvg::Grid grid = hvg::test::randomGrid(60, 40, 0.2, 3);
+  auto map = std::make_shared<ob::GridMap>(grid, 0.3, -7.7, 0.1);
+  auto ss = og::makeGridSimpleSetup(map);
+  ss->setPlanner(std::make_shared<og::RRTConnect>(ss->getSpaceInformation()));
+  int done = 0;
+  for (int k = 0; k < 6; ++k) {
+    const hvg::Point a{0.5 + k, 0.5}, b{59.5 - k, 39.5};
+    if (!grid.inFreeClosure(a) || !grid.inFreeClosure(b)) continue;
+    ob::ScopedState<> start(ss->getStateSpace()), goal(ss->getStateSpace());
+    map->setCellPoint(ss->getStateSpace().get(), start.get(), a);
+    map->setCellPoint(ss->getStateSpace().get(), goal.get(), b);
+    ss->clear();
+    ss->setStartAndGoalStates(start, goal);
+    if (ss->solve(1.0) != ob::PlannerStatus::EXACT_SOLUTION) continue;
+    const double before = map->planarLength(ss->getSolutionPath());
+    hvg::HvgStats stats;
+    EXPECT_TRUE(og::simplifySolutionWithHVG(*ss, nullptr, &stats));
+    const og::PathGeometric& after = ss->getSolutionPath();
+    EXPECT_TRUE(hvg::validatePath(grid, map->cellPath(after)).valid());
+    EXPECT_LT(map->planarLength(after), before);
+    EXPECT_GT(stats.graphVertices, 0u);
+    ++done;
+  }
+  EXPECT_GT(done, 0);
+}
+
+TEST(SimplifierWorldFrame, SimplifySolutionWithoutASolutionIsFalse) {
+  auto map = std::make_shared<ob::GridMap>(hvg::gridFromRows({"..", ".."}));
+  auto ss = og::makeGridSimpleSetup(map);
+  EXPECT_FALSE(og::simplifySolutionWithHVG(*ss));
+}
+
+}  // namespace
