@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <random>
 #include <string>
 
 #include "hvg/geometry/path_validator.h"
@@ -139,6 +141,99 @@ TEST(PathValidator, BendsAtOrdinaryVerticesAreFree) {
   EXPECT_TRUE(validatePath(g, Path{{0, 0}, {2, 1}, {2, 3}, {0, 3}}).valid());
   EXPECT_TRUE(validatePath(g, LatticePath{{0, 0}, {2, 1}, {2, 3}, {0, 3}}).valid());
   EXPECT_FALSE(validatePath(g, LatticePath{{0, 0}, {2, 2}}).valid());
+}
+
+/// The free cell (dx, dy in {0, 1} offsets of SW corner) whose closed quadrant at the pinch v holds
+/// the direction d, or -1: written from the definition, independently of pinchWedge.
+int freeQuadrant(const Grid& g, const Vertex& v, double dx, double dy) {
+  int found = -1;
+  for (int q = 0; q < 4; ++q) {
+    const int cx = q & 1;   // 0: west cells, 1: east cells
+    const int cy = q >> 1;  // 0: south cells, 1: north cells
+    const bool inX = cx ? dx >= 0 : dx <= 0;
+    const bool inY = cy ? dy >= 0 : dy <= 0;
+    if (inX && inY && (dx != 0 || dy != 0) && g.free(v.x - 1 + cx, v.y - 1 + cy)) found = q;
+  }
+  return found;
+}
+
+TEST(PathValidator, RandomPathsAgainstTheRules) {
+  // Random short paths on pinch-rich maps, with lattice, quarter-integer and repeated points; the
+  // expected verdict is assembled from the rules: finite points, free ends, valid segments
+  // (checkSegment, itself checked against a brute force), and the wedge rule from the definition.
+  std::mt19937_64 rng(99);
+  long long paths = 0;
+  long long squeezes = 0;
+  long long valid = 0;
+  for (int m = 0; m < 40; ++m) {
+    Grid g(6, 6);
+    for (int y = 0; y < 6; ++y)
+      for (int x = 0; x < 6; ++x)
+        if (((x + y) % 2 == 0) != (rng() % 6 == 0)) g.setBlocked(x, y, true);
+    for (int t = 0; t < 2000; ++t) {
+      Path p;
+      const int n = 1 + static_cast<int>(rng() % 5);
+      for (int i = 0; i < n; ++i) {
+        if (i > 0 && rng() % 5 == 0) {
+          p.push_back(p.back());  // a repeat
+          continue;
+        }
+        p.push_back({static_cast<double>(rng() % 25) / 4.0, static_cast<double>(rng() % 25) / 4.0});
+        if (rng() % 2) p.back() = {std::round(p.back().x), std::round(p.back().y)};
+      }
+      if (t % 3 == 0) {  // a bend at a pinch, from and to points near it
+        std::vector<Vertex> pinches;
+        for (int y = 1; y < 6; ++y)
+          for (int x = 1; x < 6; ++x)
+            if (g.isPinch(x, y)) pinches.push_back({x, y});
+        if (!pinches.empty()) {
+          const Vertex v = pinches[rng() % pinches.size()];
+          const auto near = [&] {
+            return Point{v.x + static_cast<double>(static_cast<int>(rng() % 9) - 4) / 4.0,
+                         v.y + static_cast<double>(static_cast<int>(rng() % 9) - 4) / 4.0};
+          };
+          p = {near(), toPoint(v), near()};
+        }
+      }
+      // Expected verdict.
+      PathRule expected = PathRule::kValid;
+      if (!g.inFreeClosure(p.front())) {
+        expected = PathRule::kStartNotFree;
+      } else if (!g.inFreeClosure(p.back())) {
+        expected = PathRule::kGoalNotFree;
+      } else {
+        Path d;  // distinct consecutive points
+        for (const Point& q : p)
+          if (d.empty() || q != d.back()) d.push_back(q);
+        for (size_t k = 1; k < d.size() && expected == PathRule::kValid; ++k) {
+          const SegmentCheck c = checkSegment(g, d[k - 1], d[k]);
+          if (!c.valid()) {
+            expected = c.rule == SegmentRule::kCrossesBlockedCell
+                           ? PathRule::kSegmentCrossesBlockedCell
+                           : PathRule::kSegmentBetweenBlockedCells;
+            break;
+          }
+          if (k < 2 || !isLattice(d[k - 1])) continue;
+          const Vertex v = toVertex(d[k - 1]);
+          if (!g.isPinch(v.x, v.y)) continue;
+          const int in = freeQuadrant(g, v, d[k - 2].x - d[k - 1].x, d[k - 2].y - d[k - 1].y);
+          const int out = freeQuadrant(g, v, d[k].x - d[k - 1].x, d[k].y - d[k - 1].y);
+          if (in != out) expected = PathRule::kSqueezesThroughPinch;
+        }
+      }
+      const PathCheck c = validatePath(g, p);
+      ++paths;
+      squeezes += expected == PathRule::kSqueezesThroughPinch;
+      valid += expected == PathRule::kValid;
+      ASSERT_EQ(c.rule, expected) << c.message << "\n"
+                                  << g.toString() << "path of " << p.size() << " points";
+      ASSERT_EQ(c.valid(), c.message.empty());
+    }
+  }
+  std::printf("[ info ] %lld random paths, %lld valid, %lld squeeze through a pinch\n", paths,
+              valid, squeezes);
+  EXPECT_GT(squeezes, 100);
+  EXPECT_GT(valid, 1000);
 }
 
 }  // namespace
