@@ -114,6 +114,18 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   }
   std::vector<uint32_t> parent(states, std::numeric_limits<uint32_t>::max());
   std::vector<uint8_t> closed(states, 0);
+  // Positions and rules as flat arrays: the candidate loop below is the engine's hot spot.
+  std::vector<double> px(n);
+  std::vector<double> py(n);
+  for (size_t i = 0; i < n; ++i) {
+    px[i] = vertices[i].pos.x;
+    py[i] = vertices[i].pos.y;
+  }
+  // Candidate vertices in increasing index order; fully closed ones are dropped now and then.
+  std::vector<uint32_t> alive;
+  alive.reserve(n);
+  for (size_t i = 1; i < n; ++i) alive.push_back(static_cast<uint32_t>(i));
+  size_t closedSinceCompaction = 0;
   std::vector<uint8_t> decision(n, kSkip);
   std::vector<double> newG(n, inf);
   std::vector<uint32_t> target(n, 0);
@@ -142,18 +154,35 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     const GraphVertex& u = vertices[ui];
     const int uWedge = u.pinchMask ? static_cast<int>(uState - base[ui]) : -1;
     const double gu = top.g;
+    const double ux = u.pos.x;
+    const double uy = u.pos.y;
     const double goalG = gval[goalState];
+    const double limit = std::min(bound, goalG);
+    const bool limitStrict = goalG <= bound;  // equal to the goal's g cannot improve it
+
+    if (++closedSinceCompaction * 8 > alive.size()) {
+      alive.erase(std::remove_if(alive.begin(), alive.end(),
+                                 [&](uint32_t vi) {
+                                   for (uint32_t st = base[vi]; st < base[vi + 1]; ++st)
+                                     if (!closed[st]) return false;
+                                   return true;
+                                 }),
+                  alive.end());
+      closedSinceCompaction = 0;
+    }
+    const size_t m = alive.size();
 
     // Decide every candidate edge of u: reads shared state only, writes its own slots.
     auto evaluate = [&](size_t lo, size_t hi) {
       size_t tested = 0;
-      for (size_t vi = lo; vi < hi; ++vi) {
-        decision[vi] = kSkip;
-        if (vi == ui || vi == 0) continue;
-        const GraphVertex& v = vertices[vi];
-        const double dx = v.pos.x - u.pos.x;
-        const double dy = v.pos.y - u.pos.y;
+      for (size_t k = lo; k < hi; ++k) {
+        decision[k] = kSkip;
+        const size_t vi = alive[k];
+        if (vi == ui) continue;
+        const double dx = px[vi] - ux;
+        const double dy = py[vi] - uy;
         const int p = sign(dx) * sign(dy);
+        const GraphVertex& v = vertices[vi];
         if (!tangentAllows(u, p) || !tangentAllows(v, p)) continue;
         if (uWedge >= 0 && pinchWedge(u.pinchMask, dx, dy) != uWedge) continue;
         uint32_t vState = base[vi];
@@ -164,29 +193,31 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
         }
         if (closed[vState]) continue;
         const double ng = gu + std::sqrt(dx * dx + dy * dy);
-        if (ng >= gval[vState] || ng + h[vi] > bound || ng + h[vi] >= goalG) continue;
+        const double f = ng + h[vi];
+        if (ng >= gval[vState] || f > limit || (limitStrict && f >= limit)) continue;
         ++tested;
-        newG[vi] = ng;
-        target[vi] = vState;
-        decision[vi] = visible(grid, u, v) ? kVisible : kBlocked;
+        newG[k] = ng;
+        target[k] = vState;
+        decision[k] = visible(grid, u, v) ? kVisible : kBlocked;
       }
       testedPerChunk[lo / chunk] += tested;
     };
     const auto t0 = Clock::now();
-    if (parallel)
-      pool->parallelFor(0, n, chunk, evaluate);
+    if (parallel && m >= parallelThreshold)
+      pool->parallelFor(0, m, chunk, evaluate);
     else
-      evaluate(0, n);
+      evaluate(0, m);
     graphMicros += micros(t0, Clock::now());
 
-    for (size_t vi = 0; vi < n; ++vi) {
-      if (decision[vi] != kVisible) continue;
+    for (size_t k = 0; k < m; ++k) {
+      if (decision[k] != kVisible) continue;
       ++out.edgesKept;
-      const uint32_t vs = target[vi];
-      if (newG[vi] < gval[vs]) {
-        gval[vs] = newG[vi];
+      const uint32_t vs = target[k];
+      const size_t vi = alive[k];
+      if (newG[k] < gval[vs]) {
+        gval[vs] = newG[k];
         parent[vs] = uState;
-        open.push({newG[vi] + h[vi], newG[vi], vs});
+        open.push({newG[k] + h[vi], newG[k], vs});
       }
     }
   }
