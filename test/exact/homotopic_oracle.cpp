@@ -260,7 +260,14 @@ Path Oracle::funnel(const Point& s, const Point& g, const std::vector<FaceH>& sl
   auto clear = [&](const Point& q, const Point& p, int side) {
     const int o = orient(apex, q, p);
     if (o != 0) return o == side;
-    return (q.x - apex.x) * (p.x - apex.x) + (q.y - apex.y) * (p.y - apex.y) < 0;
+    // Collinear (exact comparisons): opposite rays do not cross; on the same ray, p strictly
+    // nearer than q (the goal on the portal edge from the apex) does not either.
+    auto sg = [](double v) { return (v > 0) - (v < 0); };
+    const bool sameRay =
+        sg(q.x - apex.x) == sg(p.x - apex.x) && sg(q.y - apex.y) == sg(p.y - apex.y);
+    if (!sameRay) return true;
+    return q.x != apex.x ? (q.x > apex.x ? p.x < q.x : p.x > q.x)
+                         : (q.y > apex.y ? p.y < q.y : p.y > q.y);
   };
   auto newApex = [&](const Point& p, size_t at, size_t& i) {
     path.push_back(p);
