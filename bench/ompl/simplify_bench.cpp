@@ -1,0 +1,160 @@
+/* Path simplification on the same RRTConnect paths over the street 512 maps: HVG against OMPL's
+   reduceVertices, shortcutPath and simplifyMax (mean x-y length and time, side by side), plus the
+   GridHVG planner (A* + HVG) on the same queries for reference.
+
+   Usage: simplify_bench [queries per map = 5] [RRTConnect time limit in s = 1] [maps dir]
+   Queries: the k-th of them is line (n - 1 - 37 k) of the map's .scen (long queries), start and
+   goal at the centres of the scenario cells. RRTConnect is seeded (ompl::RNG::setSeed(1)). */
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hvg/geometry/path_validator.h"
+#include "hvg/io/movingai.h"
+#include "hvg_ompl/GridHVG.h"
+#include "hvg_ompl/GridMap.h"
+#include "hvg_ompl/GridSetup.h"
+#include "hvg_ompl/HVGPathSimplifier.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    struct Method
+    {
+        std::string name;
+        std::function<void(og::PathGeometric &)> run;
+        double length = 0.0;
+        double micros = 0.0;
+        int invalid = 0;
+        int shortest = 0;  // times it gave the shortest path of all methods (within 1e-9)
+    };
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    const int queriesPerMap = argc > 1 ? std::stoi(argv[1]) : 5;
+    const double timeLimit = argc > 2 ? std::stod(argv[2]) : 1.0;
+    const std::string mapsDir = argc > 3 ? argv[3] : std::string(HVG_SHARED_MAPS_DIR);
+    const std::string streetDir = mapsDir + "/street/512";
+    if (!std::filesystem::is_directory(streetDir))
+    {
+        std::fprintf(stderr, "simplify_bench: no folder %s\n", streetDir.c_str());
+        return 1;
+    }
+    std::vector<std::string> maps;
+    for (const auto &entry : std::filesystem::directory_iterator(streetDir))
+        if (entry.path().extension() == ".map")
+            maps.push_back(entry.path().string());
+    std::sort(maps.begin(), maps.end());
+
+    ompl::RNG::setSeed(1);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    using Clock = std::chrono::steady_clock;
+
+    std::vector<Method> methods;
+    og::PathSimplifierPtr simplifier;        // set per map
+    og::HVGPathSimplifierPtr hvgSimplifier;  // set per map
+    methods.push_back({"raw RRTConnect", [](og::PathGeometric &) {}});
+    methods.push_back({"reduceVertices", [&](og::PathGeometric &p) { simplifier->reduceVertices(p); }});
+    methods.push_back({"shortcutPath", [&](og::PathGeometric &p) { simplifier->shortcutPath(p); }});
+    methods.push_back({"simplifyMax", [&](og::PathGeometric &p) { simplifier->simplifyMax(p); }});
+    methods.push_back({"hvg", [&](og::PathGeometric &p) { hvgSimplifier->hvg(p); }});
+    methods.push_back({"hvgWithShortcuts", [&](og::PathGeometric &p) { hvgSimplifier->hvgWithShortcuts(p); }});
+
+    int solved = 0;
+    int attempted = 0;
+    double gridHvgLength = 0.0;
+    double gridHvgMicros = 0.0;
+    double rrtMicros = 0.0;
+    int hvgLongerThanMax = 0;
+    for (const std::string &file : maps)
+    {
+        auto map = std::make_shared<ob::GridMap>(hvg::readMovingAiMap(file));
+        const std::vector<hvg::ScenarioQuery> queries = hvg::readScenario(file + ".scen");
+        auto ss = og::makeGridSimpleSetup(map);
+        ss->setPlanner(std::make_shared<og::RRTConnect>(ss->getSpaceInformation()));
+        ss->setup();
+        simplifier = std::make_shared<og::PathSimplifier>(ss->getSpaceInformation());
+        hvgSimplifier = std::make_shared<og::HVGPathSimplifier>(ss->getSpaceInformation());
+        auto gridSs = og::makeGridSimpleSetup(map);
+        auto gridHvg = std::make_shared<og::GridHVG>(gridSs->getSpaceInformation());
+        gridSs->setPlanner(gridHvg);
+        for (int k = 0; k < queriesPerMap; ++k)
+        {
+            const std::size_t index = queries.size() - 1 - static_cast<std::size_t>(37 * k) % queries.size();
+            const hvg::ScenarioQuery &q = queries[index];
+            ob::ScopedState<> start(ss->getStateSpace()), goal(ss->getStateSpace());
+            map->setCellPoint(ss->getStateSpace().get(), start.get(), {q.startX + 0.5, q.startY + 0.5});
+            map->setCellPoint(ss->getStateSpace().get(), goal.get(), {q.goalX + 0.5, q.goalY + 0.5});
+            ss->clear();
+            ss->setStartAndGoalStates(start, goal);
+            ++attempted;
+            const auto t0 = Clock::now();
+            const bool ok = ss->solve(timeLimit) == ob::PlannerStatus::EXACT_SOLUTION;
+            rrtMicros += std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+            if (!ok)
+                continue;
+            ++solved;
+            const og::PathGeometric raw = ss->getSolutionPath();
+            std::vector<double> lengths;
+            for (Method &m : methods)
+            {
+                og::PathGeometric path = raw;
+                const auto t1 = Clock::now();
+                m.run(path);
+                m.micros += std::chrono::duration<double, std::micro>(Clock::now() - t1).count();
+                const double length = map->planarLength(path);
+                m.length += length;
+                lengths.push_back(length);
+                if (!hvg::validatePath(map->getGrid(), map->cellPath(path)).valid())
+                    ++m.invalid;
+            }
+            const double best = *std::min_element(lengths.begin(), lengths.end());
+            for (std::size_t i = 0; i < methods.size(); ++i)
+                methods[i].shortest += lengths[i] <= best + 1e-9 ? 1 : 0;
+            if (lengths[4] > lengths[3] + 1e-9)
+                ++hvgLongerThanMax;
+
+            gridSs->clear();
+            gridSs->setStartAndGoalStates(start, goal);
+            const auto t2 = Clock::now();
+            if (gridSs->solve(60.0) == ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                gridHvgMicros += std::chrono::duration<double, std::micro>(Clock::now() - t2).count();
+                gridHvgLength += map->planarLength(gridSs->getSolutionPath());
+            }
+        }
+    }
+    if (solved == 0)
+    {
+        std::fprintf(stderr, "simplify_bench: RRTConnect solved no query\n");
+        return 1;
+    }
+    std::printf("street 512: %zu maps, %d queries, %d solved by RRTConnect (%.1f s limit, mean %.1f ms)\n", maps.size(),
+                attempted, solved, timeLimit, rrtMicros / attempted / 1000.0);
+    std::printf("%-18s %14s %12s %14s %9s %8s\n", "method", "mean length", "vs raw", "mean time ms", "shortest",
+                "invalid");
+    const double rawLength = methods[0].length / solved;
+    for (const Method &m : methods)
+        std::printf("%-18s %14.3f %11.2f%% %14.3f %9d %8d\n", m.name.c_str(), m.length / solved,
+                    100.0 * (m.length / solved / rawLength - 1.0), m.micros / solved / 1000.0, m.shortest, m.invalid);
+    std::printf("%-18s %14.3f %11.2f%% %14.3f   (planning from scratch, same queries)\n", "GridHVG (A*+HVG)",
+                gridHvgLength / solved, 100.0 * (gridHvgLength / solved / rawLength - 1.0),
+                gridHvgMicros / solved / 1000.0);
+    std::printf("hvg longer than simplifyMax on %d of %d paths (simplifyMax's shortcuts left the homotopy class)\n",
+                hvgLongerThanMax, solved);
+    return 0;
+}
