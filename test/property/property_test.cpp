@@ -48,6 +48,13 @@ PropertyStats runInstances(uint64_t first, size_t count, int minSize, int maxSiz
     ++stats.instances;
     exact::HomotopicOracle homotopic(grid);
     const exact::HomotopyWord words(grid);
+    {
+      // The oracles agree: the shortest path homotopic to the global optimum is the optimum.
+      const exact::ExactPath back = homotopic.shortest(global.path);
+      EXPECT_NEAR(back.length, global.length, 1e-9)
+          << "seed " << seed << " map " << gridText(grid) << "\nglobal " << pathText(global.path)
+          << "\nhomotopic " << pathText(back.path);
+    }
     std::vector<std::pair<std::string, Path>> paths;
     AStar astar(grid, 1.0);
     AStar wastar(grid, 3.0);
