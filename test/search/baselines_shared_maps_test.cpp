@@ -26,7 +26,7 @@ namespace hvg {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr size_t kDefaultPerMap = 12;
+constexpr size_t kDefaultPerMap = 8;
 
 std::vector<fs::path> sharedMaps() {
   std::vector<fs::path> maps;

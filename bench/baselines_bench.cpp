@@ -1,0 +1,152 @@
+// The paper's competitors under the same rules, in one run: mean time per query and mean excess
+// length over ANYA (the optimum) of A*, A* + greedy, A* + string pulling, Theta*, Lazy Theta*,
+// ANYA and A* + HVG, on the street 512 maps and random512-{10,20,30,40}-*.
+//
+// Usage: baselines_bench [queries per map (default 24)] [maps folder]
+// Queries: per map, that many spread evenly over its scenario (index (n - 1) * k / (q - 1), so the
+// longest, last query is included); start and goal are the cells' top-left lattice vertices.
+// Post-processing times include the A* search that feeds them. HVG runs with one thread. Times are
+// process CPU times (clock_gettime(CLOCK_PROCESS_CPUTIME_ID)).
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hvg/io/movingai.h"
+#include "hvg/post/greedy.h"
+#include "hvg/post/hvg.h"
+#include "hvg/post/string_pull.h"
+#include "hvg/search/anya.h"
+#include "hvg/search/astar.h"
+#include "hvg/search/theta_star.h"
+
+namespace fs = std::filesystem;
+using namespace hvg;
+
+namespace {
+
+constexpr int kMethods = 7;
+const char* kNames[kMethods] = {"A*",         "A*+greedy", "A*+stringpull", "Theta*",
+                                "LazyTheta*", "ANYA",      "A*+HVG"};
+
+struct Tally {
+  size_t queries = 0;
+  double seconds[kMethods] = {};
+  double excess[kMethods] = {};
+  size_t optimal[kMethods] = {};
+  size_t shorterThanAnya[kMethods] = {};
+  void add(const Tally& o) {
+    queries += o.queries;
+    for (int m = 0; m < kMethods; ++m) {
+      seconds[m] += o.seconds[m];
+      excess[m] += o.excess[m];
+      optimal[m] += o.optimal[m];
+      shorterThanAnya[m] += o.shorterThanAnya[m];
+    }
+  }
+};
+
+// Process CPU time, not wall time: the benchmark machine is shared, and CPU time is what a query
+// costs whatever else runs beside it.
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+template <class F>
+double timed(F&& f) {
+  const double t0 = cpuSeconds();
+  f();
+  return cpuSeconds() - t0;
+}
+
+void print(const std::string& group, const Tally& t) {
+  std::printf("\n%s: %zu queries with a path\n", group.c_str(), t.queries);
+  std::printf("  %-14s %12s %16s %10s\n", "method", "cpu ms/query", "excess over ANYA", "optimal");
+  const double n = static_cast<double>(std::max<size_t>(t.queries, 1));
+  for (int m = 0; m < kMethods; ++m)
+    std::printf("  %-14s %12.3f %15.4f%% %9.1f%%%s\n", kNames[m], t.seconds[m] * 1e3 / n,
+                100.0 * t.excess[m] / n, 100.0 * static_cast<double>(t.optimal[m]) / n,
+                t.shorterThanAnya[m] ? "  (SHORTER THAN ANYA on some queries!)" : "");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const size_t perMap = argc > 1 ? static_cast<size_t>(std::max(2, std::atoi(argv[1]))) : 24;
+  const fs::path root = argc > 2 ? fs::path(argv[2]) : fs::path(HVG_SHARED_MAPS_DIR);
+  std::vector<std::pair<std::string, fs::path>> maps;  // (group, file)
+  for (const char* sub : {"street/512", "random"}) {
+    const fs::path dir = root / sub;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().extension() != ".map") continue;
+      std::string group = "street512";
+      const std::string name = e.path().filename().string();
+      if (std::string(sub) == "random") {
+        if (name.rfind("random512-", 0) != 0) continue;
+        group = name.substr(0, name.find('-', 10));  // random512-<density>
+      }
+      maps.emplace_back(group, e.path());
+    }
+  }
+  std::sort(maps.begin(), maps.end());
+  if (maps.empty()) {
+    std::fprintf(stderr, "no maps under %s\n", root.string().c_str());
+    return 1;
+  }
+  std::printf("baselines_bench: %zu maps, %zu queries per map (evenly spread), 1 HVG thread\n",
+              maps.size(), perMap);
+
+  HvgOptions options;
+  options.threads = 1;
+  HvgEngine engine(options);
+  std::map<std::string, Tally> groups;
+  for (const auto& [group, file] : maps) {
+    const Grid grid = readMovingAiMap(file.string());
+    const std::vector<ScenarioQuery> scen = readScenario(file.string() + ".scen");
+    AStar astar(grid);
+    ThetaStar theta(grid);
+    LazyThetaStar lazy(grid);
+    Anya anya(grid);
+    Tally& t = groups[group];
+    const size_t n = scen.size();
+    for (size_t k = 0; k < std::min(perMap, n); ++k) {
+      const ScenarioQuery& q = scen[n <= perMap ? k : (n - 1) * k / (perMap - 1)];
+      const Vertex s{q.startX, q.startY}, g{q.goalX, q.goalY};
+      double len[kMethods] = {};
+      double sec[kMethods] = {};
+      SearchResult a;
+      sec[0] = timed([&] { a = astar.search(s, g); });
+      if (!a.found) continue;
+      len[0] = a.length;
+      const Path in = toPath(a.path);
+      sec[1] = sec[0] + timed([&] { len[1] = pathLength(greedySmooth(grid, in)); });
+      sec[2] = sec[0] + timed([&] { len[2] = pathLength(stringPull(grid, in)); });
+      sec[3] = timed([&] { len[3] = theta.search(s, g).length; });
+      sec[4] = timed([&] { len[4] = lazy.search(s, g).length; });
+      sec[5] = timed([&] { len[5] = anya.search(s, g).length; });
+      sec[6] = sec[0] + timed([&] { len[6] = engine.run(grid, a.path).length; });
+      ++t.queries;
+      for (int m = 0; m < kMethods; ++m) {
+        t.seconds[m] += sec[m];
+        if (len[5] > 0) t.excess[m] += len[m] / len[5] - 1.0;
+        if (len[m] <= len[5] + 1e-9) ++t.optimal[m];
+        if (len[m] < len[5] - 1e-9) ++t.shorterThanAnya[m];
+      }
+    }
+    std::fprintf(stderr, "%s done\n", file.filename().string().c_str());
+  }
+  Tally all;
+  for (const auto& [group, t] : groups) {
+    print(group, t);
+    all.add(t);
+  }
+  print("all", all);
+  return 0;
+}
