@@ -145,6 +145,24 @@ TEST(ExactHomotopic, WallsCornersAndPinches) {
   EXPECT_THROW(homotopicShortestPath(g, {{1.5, 1.5}, {0, 0}}), Error);
 }
 
+TEST(ExactHomotopic, PinchEndsAndBends) {
+  const Grid p = gridFromRows({"@.", ".@"});  // pinch at (1, 1): free wedges NW and SE
+  const ExactPath a = homotopicShortestPath(p, {{1, 1}, {1, 2}, {0, 2}});
+  EXPECT_EQ(a.path, (Path{{1, 1}, {0, 2}}));
+  const ExactPath b = homotopicShortestPath(p, {{1, 0}, {2, 0}, {2, 1}, {1, 1}});
+  EXPECT_EQ(b.path, (Path{{1, 0}, {1, 1}}));  // along the edge, inside the SE wedge
+  EXPECT_THROW(homotopicShortestPath(p, {{0, 2}, {1, 1}, {2, 0}}), Error);  // squeezes through
+  const Grid g = gridFromRows({"....", ".@..", "..@.", "...."});            // pinch at (2, 2)
+  // Touches the pinch and bends there inside its NW wedge: contractible onto the border.
+  const ExactPath c = homotopicShortestPath(g, {{0, 4}, {2, 2}, {0, 2}});
+  EXPECT_EQ(c.path, (Path{{0, 4}, {0, 2}}));
+  // Round the whole pinched pair: taut over (1, 1)'s and (2, 2)'s outer corners.
+  const ExactPath d = homotopicShortestPath(g, {{0, 1}, {0, 4}, {4, 4}, {4, 1}});
+  EXPECT_EQ(d.path, (Path{{0, 1}, {2, 3}, {3, 3}, {4, 1}}));  // touches (1, 2) on the way
+  std::string why;
+  EXPECT_TRUE(pathValid(g, d.path, &why)) << why;
+}
+
 // The cross-checks of the brief on random maps.
 TEST(ExactCrossCheck, RandomMaps) {
   std::mt19937_64 rng(99);
