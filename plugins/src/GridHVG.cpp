@@ -30,7 +30,7 @@ namespace ompl
             };
 
             // The corners of the free cells whose closure holds p, each joined to p by a valid
-            // segment (it lies in a free cell), non-pinch corners first, then nearest first.
+            // segment (it lies in a free cell): p itself if it is one, then non-pinch corners, nearest first.
             std::vector<Candidate> latticeCandidates(const hvg::Grid &grid, const hvg::Point &p)
             {
                 std::vector<int> xs{static_cast<int>(std::floor(p.x))};
@@ -59,6 +59,8 @@ namespace ompl
                 std::stable_sort(candidates.begin(), candidates.end(),
                                  [](const Candidate &a, const Candidate &b)
                                  {
+                                     if ((a.distance == 0.0) != (b.distance == 0.0))
+                                         return a.distance == 0.0;  // p on the lattice is its own vertex
                                      if (a.pinch != b.pinch)
                                          return !a.pinch;
                                      if (a.distance != b.distance)

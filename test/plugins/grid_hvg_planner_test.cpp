@@ -204,15 +204,29 @@ TEST_F(PlannerHand, HonoursTerminationAndReportsFailures) {
 }
 
 TEST_F(PlannerHand, JoinsAtAPinchStayInTheirWedge) {
-  // Vertex (1, 1) is a pinch; the start (1, 1) itself and goals on either side.
+  // Vertex (1, 1) is a pinch between blocked cells (0, 0) and (1, 1).
   auto pinch = std::make_shared<ob::GridMap>(hvg::gridFromRows({"@...", ".@..", "....", "...."}));
   Query q = makeQuery(pinch, og::GRID_SPACE_REAL_VECTOR_2);
-  for (const hvg::Point g : {hvg::Point{0.5, 1.5}, hvg::Point{1.5, 0.5}, hvg::Point{3.5, 3.5}}) {
-    setStartGoal(pinch, q.ss, {0.7, 1.2}, g);
-    ASSERT_EQ(q.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_TRUE(
-        hvg::validatePath(pinch->getGrid(), pinch->cellPath(q.ss->getSolutionPath())).valid());
+  for (const hvg::Point s : {hvg::Point{0.7, 1.2}, hvg::Point{1.0, 1.0}}) {
+    for (const hvg::Point g : {hvg::Point{0.5, 1.5}, hvg::Point{1.5, 0.5}, hvg::Point{3.5, 3.5}}) {
+      setStartGoal(pinch, q.ss, s, g);
+      ASSERT_EQ(q.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+      const std::vector<hvg::Point> points = pinch->cellPath(q.ss->getSolutionPath());
+      EXPECT_TRUE(hvg::validatePath(pinch->getGrid(), points).valid());
+      EXPECT_EQ(points.front(), s);
+      EXPECT_EQ(points.back(), g);
+    }
   }
+  // From the pinch vertex itself into either wedge: one straight segment.
+  for (const hvg::Point g : {hvg::Point{1.5, 0.5}, hvg::Point{0.5, 1.5}}) {
+    setStartGoal(pinch, q.ss, {1, 1}, g);
+    ASSERT_EQ(q.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NEAR(pinch->planarLength(q.ss->getSolutionPath()), std::sqrt(0.5), 1e-12);
+  }
+  // From one wedge to the other the path goes round a blocked cell.
+  setStartGoal(pinch, q.ss, {0.5, 1.5}, {1.5, 0.5});
+  ASSERT_EQ(q.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_GT(pinch->planarLength(q.ss->getSolutionPath()), 2.0);
 }
 
 TEST(PlannerBenchmark, RunsBesideRrtConnectAndWritesALog) {
