@@ -307,6 +307,22 @@ TEST(Hvg, PinchIsNeverSqueezedThrough) {
   EXPECT_NEAR(r2.length, 2.0, 1e-12);
 }
 
+TEST(Hvg, ScanFromACornerWalksPastIt) {
+  // The path reaches (5, 8), a corner (blocked cell NE of it); the taut path bends at (5, 7),
+  // directly below, which only a vertical scan from (5, 8) that walks past its origin finds.
+  const Grid g = gridFromRows({"....@...@...", "..@........@", "..@@@..@.@@.", "@@.....@@@..",
+                               ".@.@...@@.@.", "@@....@.@..@", ".....@@..@.@", "@@..........",
+                               "..@..@@.....", ".@@@..@..@.@", "@@....@..@.@", ".@@...@..@.."});
+  ASSERT_TRUE(g.isConvexCorner(5, 8));
+  ASSERT_TRUE(g.isConvexCorner(5, 7));
+  const LatticePath lp{{2, 5}, {3, 6}, {4, 7}, {5, 8}, {6, 8}, {7, 8}, {8, 8}};
+  HvgEngine e(opts(1));
+  const HvgResult r = e.run(g, lp);
+  checkResult(g, toPath(lp), r, "corner origin");
+  EXPECT_FALSE(r.stats.returnedInput);
+  EXPECT_LE(r.length, std::sqrt(13.0) + std::sqrt(10.0) + 1e-9);
+}
+
 TEST(Hvg, NonLatticeEndsAreKeptBitwise) {
   const Grid g = gridFromRows({"......", "..@...", "..@...", "......"});
   HvgEngine e(opts(1));
