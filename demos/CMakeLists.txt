@@ -12,8 +12,7 @@ target_link_libraries(hvg_render PUBLIC hvg::hvg PRIVATE PkgConfig::CAIRO)
 hvg_warnings(hvg_render)
 
 file(GLOB HVG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hvg/*.cpp)
-# EXCLUDE_FROM_ALL until the HVG engine and the planners are in the tree (they link into it).
-add_executable(hvg_cli EXCLUDE_FROM_ALL ${HVG_CLI_SOURCES})
+add_executable(hvg_cli ${HVG_CLI_SOURCES})
 set_target_properties(hvg_cli PROPERTIES OUTPUT_NAME hvg)
 target_link_libraries(hvg_cli PRIVATE hvg::hvg hvg_render nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(hvg_cli PRIVATE HVG_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -21,7 +20,7 @@ target_compile_definitions(hvg_cli PRIVATE HVG_DATA_DIR="${PROJECT_SOURCE_DIR}/d
 hvg_warnings(hvg_cli)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/floorplan_demo.cpp)
-  add_executable(floorplan_demo EXCLUDE_FROM_ALL floorplan_demo.cpp)
+  add_executable(floorplan_demo floorplan_demo.cpp)
   target_link_libraries(floorplan_demo PRIVATE hvg::hvg hvg_render)
   target_compile_definitions(floorplan_demo PRIVATE HVG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   hvg_warnings(floorplan_demo)

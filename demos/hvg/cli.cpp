@@ -62,7 +62,8 @@ void checkQueryPoint(const Grid& grid, const Vertex& v, const std::string& optio
     throw UsageError(where + " is outside the map: lattice points run from 0,0 to " +
                      std::to_string(grid.width()) + "," + std::to_string(grid.height()));
   if (!grid.inFreeClosure(toPoint(v)))
-    throw UsageError(where + " touches no free cell (the cells around it are blocked or outside the map)");
+    throw UsageError(where +
+                     " touches no free cell (the cells around it are blocked or outside the map)");
 }
 
 std::vector<std::string> plannerNames() {
@@ -97,6 +98,13 @@ void checkPostName(const std::string& name) {
                      "'; valid post-processors: " + join(names));
 }
 
+void checkCombination(const std::string& planner, const std::string& post) {
+  const bool anyAngle = planner == "theta" || planner == "lazytheta" || planner == "anya";
+  if (post == "stringpull" && anyAngle)
+    throw UsageError("--post stringpull takes a grid path (unit and diagonal moves), and " +
+                     planner + " returns an any-angle path; use astar, wastar or jps with it");
+}
+
 std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight) {
   checkPlannerName(name);
 #ifdef HVG_CLI_HAVE_PLANNERS
@@ -114,8 +122,11 @@ PostProcessor::PostProcessor(std::string name, unsigned threads, bool recordGrap
   if (name_ == "hvg") {
     HvgOptions options;
     options.threads = threads;
-    options.recordGraph = recordGraph;
     engine_ = std::make_unique<HvgEngine>(options);
+    if (recordGraph) {
+      options.recordGraph = true;
+      recorder_ = std::make_unique<HvgEngine>(options);
+    }
   }
 }
 
@@ -132,7 +143,7 @@ PostOutcome PostProcessor::run(const Grid& grid, const LatticePath& path) {
     out.isHvg = true;
     out.path = std::move(r.path);
     out.stats = r.stats;
-    out.graph = std::move(r.graph);
+    if (recorder_) out.graph = recorder_->run(grid, path).graph;
     return out;
   }
   const Path input = toPath(path);
@@ -157,6 +168,13 @@ std::string fixed(double x, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, x);
   return buf;
+}
+
+std::string percentChange(double from, double to, int digits) {
+  if (!(from > 0.0)) return "";
+  double pct = (to - from) / from * 100.0;
+  if (std::fabs(pct) < 0.5 * std::pow(10.0, -digits)) pct = 0.0;
+  return (pct > 0 ? "+" : "") + fixed(pct, digits) + "%";
 }
 
 std::string micros(double us) {

@@ -42,6 +42,9 @@ std::vector<std::string> postNames();
 /// Throw UsageError listing the valid names if name is not one of them.
 void checkPlannerName(const std::string& name);
 void checkPostName(const std::string& name);
+/// Throws UsageError for a pair that cannot work: stringpull takes a grid path (unit and diagonal
+/// moves), which the any-angle planners (theta, lazytheta, anya) do not return.
+void checkCombination(const std::string& planner, const std::string& post);
 /// The search named name (checked with checkPlannerName).
 std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight);
 
@@ -54,7 +57,9 @@ struct PostOutcome {
   HvgGraph graph;  ///< filled for hvg when the graph is recorded
 };
 
-/// One post-processor, reusable across queries (the HVG engine keeps its thread pool).
+/// One post-processor, reusable across queries (the HVG engine keeps its thread pool). With
+/// recordGraph, HVG runs twice: timed without recording, then again recording the graph (the
+/// recording costs more than the algorithm; results are deterministic).
 class PostProcessor {
  public:
   PostProcessor(std::string name, unsigned threads, bool recordGraph);
@@ -63,13 +68,17 @@ class PostProcessor {
 
  private:
   std::string name_;
-  std::unique_ptr<HvgEngine> engine_;
+  std::unique_ptr<HvgEngine> engine_;    // timed, records nothing
+  std::unique_ptr<HvgEngine> recorder_;  // when the graph is wanted: a second, untimed run
 };
 
 /// The shortest decimal text that reads back as exactly x ("nan", "inf" for those).
 std::string exact(double x);
 /// x with `digits` decimals.
 std::string fixed(double x, int digits);
+/// The change from `from` to `to` in percent with a sign, e.g. "-4.81%" ("0.00%" when it rounds
+/// to zero; "" if from <= 0).
+std::string percentChange(double from, double to, int digits);
 /// A duration in microseconds, e.g. "1234 µs" or "12.3 ms".
 std::string micros(double us);
 /// Joined with ", ".

@@ -28,6 +28,7 @@ struct PlanArgs {
 int runPlan(const PlanArgs& a) {
   checkPlannerName(a.planner);
   checkPostName(a.post);
+  checkCombination(a.planner, a.post);
   const Vertex start = parseLatticePoint("--start", a.start);
   const Vertex goal = parseLatticePoint("--goal", a.goal);
   ImageOptions image;
@@ -49,7 +50,7 @@ int runPlan(const PlanArgs& a) {
     nlohmann::ordered_json j = queryJson(grid, names, run);
     if (!a.svg.empty()) j["svg"] = a.svg;
     if (!a.png.empty()) j["png"] = a.png;
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump() << "\n";
   } else {
     std::cout << describeQuery(grid, names, run);
     if (!a.svg.empty()) std::cout << "svg      " << a.svg << "\n";

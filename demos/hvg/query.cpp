@@ -13,18 +13,17 @@ namespace {
 std::string point(const Vertex& v) { return std::to_string(v.x) + "," + std::to_string(v.y); }
 
 std::string change(double from, double to) {
-  if (from <= 0.0) return "";
-  const double pct = (to - from) / from * 100.0;
-  return " (" + std::string(pct > 0 ? "+" : "") + fixed(pct, 2) + "%)";
+  const std::string pct = percentChange(from, to, 2);
+  return pct.empty() ? pct : " (" + pct + ")";
 }
 
 std::string hvgLine(const HvgStats& s) {
   std::ostringstream out;
   out << "scans " << micros(s.scanMicros) << ", graph " << micros(s.graphMicros) << ", search "
-      << micros(s.searchMicros) << "; |V_h| " << s.horizontalCorners << ", |V_v| "
-      << s.verticalCorners << ", |V_HVG| " << s.graphVertices << ", edges " << s.edgesKept << " ("
-      << s.edgesTested << " tested), " << s.scanOrigins << " scan origins"
-      << (s.returnedInput ? "; returned the input unchanged" : "");
+      << micros(s.searchMicros) << ", total " << micros(s.totalMicros) << "; |V_h| "
+      << s.horizontalCorners << ", |V_v| " << s.verticalCorners << ", |V_HVG| " << s.graphVertices
+      << ", edges " << s.edgesKept << " (" << s.edgesTested << " tested), " << s.scanOrigins
+      << " scan origins" << (s.returnedInput ? "; returned the input unchanged" : "");
   return out.str();
 }
 

@@ -61,6 +61,7 @@ std::ofstream openOutput(const std::string& file) {
 int runScen(const ScenArgs& a) {
   checkPlannerName(a.planner);
   checkPostName(a.post);
+  checkCombination(a.planner, a.post);
   const Grid grid = readMap(a.map);
   std::vector<ScenarioQuery> queries = readScenario(a.scen);
   checkScenario(queries, grid, a.scen);
@@ -137,7 +138,7 @@ int runScen(const ScenArgs& a) {
   if (found > 0) {
     std::cout << "length    sums: octile optimum " << fixed(octileSum, 3) << ", grid path "
               << fixed(gridSum, 3) << ", final " << fixed(finalSum, 3) << " ("
-              << fixed((finalSum / gridSum - 1) * 100, 3) << "% vs grid)\n";
+              << percentChange(gridSum, finalSum, 3) << " vs grid)\n";
     std::cout << "time      search " << fixed(searchMicros / 1e6, 3) << " s (mean "
               << micros(searchMicros / static_cast<double>(total)) << "), post "
               << fixed(postMicros / 1e6, 3) << " s (mean "
