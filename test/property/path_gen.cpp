@@ -240,6 +240,21 @@ std::optional<Path> nonLatticeDetour(const Grid& grid, const Vertex& s, const Ve
   return out;
 }
 
+Point nearbyPoint(const Grid& grid, const Vertex& v, std::mt19937_64& rng) {
+  const double t = static_cast<double>(rng() % 999 + 1) / 1000.0;
+  const double u = static_cast<double>(rng() % 999 + 1) / 1000.0;
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    const int d = static_cast<int>(rng() % 8);
+    if (d % 2 == 0) {  // on the unit edge in direction d
+      if (!moveOk(grid, v.x, v.y, d)) continue;
+      return {v.x + t * kDx[d], v.y + t * kDy[d]};
+    }
+    if (!moveOk(grid, v.x, v.y, d)) continue;  // inside the cell crossed by diagonal d
+    return {v.x + t * kDx[d], v.y + u * kDy[d]};
+  }
+  return toPoint(v);
+}
+
 std::string pathText(const Path& path) {
   std::ostringstream os;
   os.precision(17);

@@ -41,6 +41,10 @@ Path cutCorners(const Grid& grid, const Path& path, std::mt19937_64& rng);
 std::optional<Path> nonLatticeDetour(const Grid& grid, const Vertex& s, const Vertex& g,
                                      int waypoints, std::mt19937_64& rng);
 
+/// A non-lattice point near lattice vertex v that sees v inside one free cell's closure: inside a
+/// free cell touching v, or on a unit edge from v that a lattice move may take (often a wall).
+Point nearbyPoint(const Grid& grid, const Vertex& v, std::mt19937_64& rng);
+
 /// Text of a path with 17 significant digits: {{x, y}, {x, y}, ...} (pastes into C++).
 std::string pathText(const Path& path);
 /// The grid as C++ rows for gridFromRows: {"..@", ...}.

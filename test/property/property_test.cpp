@@ -77,6 +77,22 @@ PropertyStats runInstances(uint64_t first, size_t count, int minSize, int maxSiz
       paths.emplace_back("nonlattice", *d);
     if (!paths.empty())
       paths.emplace_back("search-cut", cutCorners(grid, paths.front().second, rng));
+    // Non-lattice ends (inside a free cell or on an edge, often a wall) joined to a search path.
+    if (!paths.empty()) {
+      Path p = cutCorners(grid, paths.front().second, rng);
+      p.insert(p.begin(), nearbyPoint(grid, s, rng));
+      p.push_back(nearbyPoint(grid, g, rng));
+      if (exact::pathValid(grid, p)) {
+        const exact::ExactPath ends = exact::globalShortestPath(grid, p.front(), p.back());
+        EXPECT_TRUE(ends.found);
+        const std::string failure = checkPath(grid, p, ends, homotopic, words, engines, stats,
+                                              "nonlattice-ends, seed " + std::to_string(seed));
+        if (!failure.empty()) ADD_FAILURE() << failure;
+      } else {
+        ADD_FAILURE() << "generator: invalid path with non-lattice ends " << pathText(p) << "\n"
+                      << gridText(grid);
+      }
+    }
     for (const auto& [name, path] : paths) {
       const std::string failure = checkPath(grid, path, global, homotopic, words, engines, stats,
                                             name + ", seed " + std::to_string(seed));
