@@ -22,7 +22,7 @@ std::string hvgLine(const HvgStats& s) {
   out << "scans " << micros(s.scanMicros) << ", graph " << micros(s.graphMicros) << ", search "
       << micros(s.searchMicros) << ", total " << micros(s.totalMicros) << "; |V_h| "
       << s.horizontalCorners << ", |V_v| " << s.verticalCorners << ", |V_HVG| " << s.graphVertices
-      << ", edges " << s.edgesKept << " (" << s.edgesTested << " tested), " << s.scanOrigins
+      << ", edges " << s.edgesKept << " of " << s.edgesTested << " tested, " << s.scanOrigins
       << " scan origins" << (s.returnedInput ? "; returned the input unchanged" : "");
   return out.str();
 }

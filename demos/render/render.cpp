@@ -98,7 +98,7 @@ std::vector<LegendEntry> legendEntries(const Drawing& d) {
     out.push_back({Swatch::kRing, kGraphVertex, 1.0, 1.0,
                    formatCount("V_HVG (graph vertices, s and g included): ", g.vertices.size())});
     out.push_back({Swatch::kThinAlpha, kEdge, 0.8, 2 * kEdgeAlpha,
-                   formatCount("HVG edges: ", g.edges.size())});
+                   formatCount("HVG visibility edges (the whole graph): ", g.edges.size())});
   }
   auto point = [](const Point& p) {
     char buf[96];
