@@ -33,6 +33,8 @@ namespace ompl
             // segment (it lies in a free cell): p itself if it is one, then non-pinch corners, nearest first.
             std::vector<Candidate> latticeCandidates(const hvg::Grid &grid, const hvg::Point &p)
             {
+                if (!grid.inFreeClosure(p))  // also rules out NaN and far-away points
+                    return {};
                 std::vector<int> xs{static_cast<int>(std::floor(p.x))};
                 std::vector<int> ys{static_cast<int>(std::floor(p.y))};
                 if (std::floor(p.x) == p.x)

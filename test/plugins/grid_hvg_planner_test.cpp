@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -201,6 +202,28 @@ TEST_F(PlannerHand, HonoursTerminationAndReportsFailures) {
   // An invalid start.
   setStartGoal(closed, c.ss, {2.5, 0.5}, {0.5, 0.5});
   EXPECT_EQ(c.ss->solve(1.0), ob::PlannerStatus::INVALID_START);
+
+  // A SpaceInformation whose own checker accepts everything: the planner still refuses a start
+  // that touches no free cell of its map, and a goal far outside it.
+  auto space = closed->makeRealVectorStateSpace();
+  space->as<ob::RealVectorStateSpace>()->setBounds(-1e9, 1e9);
+  og::SimpleSetup loose(space);
+  loose.setStateValidityChecker([](const ob::State*) { return true; });
+  auto planner = std::make_shared<og::GridHVG>(loose.getSpaceInformation(), closed);
+  loose.setPlanner(planner);
+  ob::ScopedState<> a(space), b(space);
+  a[0] = 2.5, a[1] = 0.5, b[0] = 0.5, b[1] = 0.5;
+  loose.setStartAndGoalStates(a, b);
+  EXPECT_EQ(loose.solve(1.0), ob::PlannerStatus::INVALID_START);
+  a[0] = 0.5, b[0] = 5e8;
+  loose.setStartAndGoalStates(a, b);
+  EXPECT_EQ(loose.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+  // Without a map at all, setup says so.
+  og::SimpleSetup none(space);
+  none.setStateValidityChecker([](const ob::State*) { return true; });
+  none.setPlanner(std::make_shared<og::GridHVG>(none.getSpaceInformation()));
+  none.setStartAndGoalStates(a, b);
+  EXPECT_THROW(none.setup(), ompl::Exception);
 }
 
 TEST_F(PlannerHand, JoinsAtAPinchStayInTheirWedge) {
