@@ -120,6 +120,8 @@ TEST(BaselinesSharedMaps, AnyaIsNeverLongerAndEveryPathIsValid) {
       EXPECT_LE(len[3], len[0] + 1e-9) << "greedy longer than its input on " << where;
       EXPECT_LE(len[4], len[0] + 1e-9) << "string pulling longer than its input on " << where;
     }
+    if (full)
+      std::fprintf(stderr, "%s: %zu queries checked so far\n", file.string().c_str(), queries);
   }
   std::printf("%zu maps, %zu queries (%zu with a path)%s\n", maps.size(), queries, found,
               full ? ", all queries" : ", subset");
