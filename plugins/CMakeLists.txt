@@ -7,8 +7,3 @@ target_include_directories(hvg_ompl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_link_libraries(hvg_ompl PUBLIC hvg::hvg ompl::ompl)
 hvg_warnings(hvg_ompl)
 
-# The OMPL benchmark demo lives in demos/ompl; build it from here until demos/CMakeLists.txt adds it
-# (demos/ompl/CMakeLists.txt ignores a second inclusion).
-if(HVG_BUILD_DEMOS AND EXISTS ${PROJECT_SOURCE_DIR}/demos/ompl/CMakeLists.txt)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/demos/ompl ${CMAKE_CURRENT_BINARY_DIR}/demos-ompl)
-endif()

@@ -1,6 +1,5 @@
 # ompl_benchmark: ompl::tools::Benchmark running GridHVG beside RRTConnect and RRT* on one map.
-# Included from plugins/CMakeLists.txt (and, once it adds it, from demos/CMakeLists.txt): the
-# first inclusion wins.
+# Included from demos/CMakeLists.txt when the OMPL plugin is built.
 if(TARGET ompl_benchmark OR NOT TARGET hvg::ompl)
   return()
 endif()
