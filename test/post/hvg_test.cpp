@@ -14,6 +14,8 @@
 #include "hvg/domain/lattice_moves.h"
 #include "hvg/geometry/line_of_sight.h"
 #include "hvg/geometry/path_validator.h"
+#include "hvg/io/movingai.h"
+#include "hvg/search/astar.h"
 #include "hvg/util/error.h"
 #include "support/test_support.h"
 
@@ -484,6 +486,41 @@ TEST(HvgProperty, NonLatticePolylines) {
     }
   }
   EXPECT_GT(instances, 100U);
+}
+
+TEST(HvgProperty, SharedMapsAStarPaths) {
+  // Long scenario queries on a few shared maps, through the project's A*: valid, never longer
+  // than the input, never falling back, ends kept bitwise, identical for 1 and 2 threads.
+  if (!test::haveSharedMaps()) GTEST_SKIP() << "no shared maps at " << test::sharedMapsDir();
+  HvgEngine one(opts(1));
+  HvgEngine two(opts(2, 64));
+  size_t runs = 0;
+  for (const char* name :
+       {"street/512/Berlin_0_512.map", "street/256/Boston_1_256.map", "random/random512-40-3.map",
+        "room/32room_000.map", "maze/maze512-1-0.map", "bg512/AR0011SR.map"}) {
+    const std::string file = test::sharedMapsDir() + "/" + name;
+    const Grid g = readMovingAiMap(file);
+    const std::vector<ScenarioQuery> qs = readScenario(file + ".scen");
+    AStar astar(g);
+    for (size_t k = 0; k < 4; ++k) {
+      const ScenarioQuery& q = qs[qs.size() - 1 - 37 * k];
+      const SearchResult sr = astar.search({q.startX, q.startY}, {q.goalX, q.goalY});
+      if (!sr.found) continue;
+      const Path p = toPath(sr.path);
+      const HvgResult r = one.run(g, p);
+      SCOPED_TRACE(std::string(name) + " line " + std::to_string(q.line));
+      EXPECT_TRUE(validatePath(g, r.path).valid());
+      EXPECT_LE(r.length, r.inputLength);
+      EXPECT_FALSE(r.stats.returnedInput);
+      EXPECT_TRUE(sameBits(r.path.front(), p.front()));
+      EXPECT_TRUE(sameBits(r.path.back(), p.back()));
+      const HvgResult r2 = two.run(g, p);
+      ASSERT_EQ(r.path.size(), r2.path.size());
+      for (size_t i = 0; i < r.path.size(); ++i) EXPECT_TRUE(sameBits(r.path[i], r2.path[i]));
+      ++runs;
+    }
+  }
+  EXPECT_GE(runs, 20U);
 }
 
 }  // namespace

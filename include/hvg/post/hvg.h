@@ -15,7 +15,9 @@ namespace hvg {
 class ThreadPool;
 
 struct HvgOptions {
-  unsigned threads = 0;       ///< worker threads; 0 = std::thread::hardware_concurrency()
+  /// Threads taking part in the parallel phases, the caller included (threads - 1 workers are
+  /// created once); 0 = std::thread::hardware_concurrency().
+  unsigned threads = 0;
   bool validateInput = true;  ///< check the input with validatePath; throw hvg::Error if invalid
   bool recordGraph = false;   ///< fill HvgResult::graph (for drawing and debugging)
   /// Inputs with fewer scan origins (or graph vertices) than this run on the calling thread.
@@ -33,10 +35,10 @@ struct HvgStats {
   size_t edgesTested = 0;        ///< line-of-sight tests made
   size_t edgesKept = 0;          ///< tests that found a visibility edge
   size_t expanded = 0;           ///< A* states expanded
-  double scanMicros = 0.0;
-  double graphMicros = 0.0;
-  double searchMicros = 0.0;
-  double totalMicros = 0.0;
+  double scanMicros = 0.0;       ///< crossings, scans and V_HVG
+  double graphMicros = 0.0;      ///< edge candidates and line-of-sight tests (made during A*)
+  double searchMicros = 0.0;     ///< the rest of A*
+  double totalMicros = 0.0;      ///< the whole run, validation and fallback included
   /// The graph's path would have been longer than the input (or no path was found): the input
   /// was returned unchanged.
   bool returnedInput = false;
