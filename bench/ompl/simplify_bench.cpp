@@ -80,6 +80,8 @@ int main(int argc, char **argv)
     double gridHvgMicros = 0.0;
     double rrtMicros = 0.0;
     int hvgLongerThanMax = 0;
+    double statPoints = 0, statOrigins = 0, statVertices = 0, statTests = 0;
+    double statScan = 0, statGraph = 0, statSearch = 0;
     for (const std::string &file : maps)
     {
         auto map = std::make_shared<ob::GridMap>(hvg::readMovingAiMap(file));
@@ -122,6 +124,19 @@ int main(int argc, char **argv)
                 if (!hvg::validatePath(map->getGrid(), map->cellPath(path)).valid())
                     ++m.invalid;
             }
+            {
+                // The engine's figures for hvg() on this path (re-run: lastStats() is per call).
+                og::PathGeometric path = raw;
+                hvgSimplifier->hvg(path);
+                const hvg::HvgStats &st = hvgSimplifier->lastStats();
+                statPoints += static_cast<double>(st.inputPoints);
+                statOrigins += static_cast<double>(st.scanOrigins);
+                statVertices += static_cast<double>(st.graphVertices);
+                statTests += static_cast<double>(st.edgesTested);
+                statScan += st.scanMicros;
+                statGraph += st.graphMicros;
+                statSearch += st.searchMicros;
+            }
             const double best = *std::min_element(lengths.begin(), lengths.end());
             for (std::size_t i = 0; i < methods.size(); ++i)
                 methods[i].shortest += lengths[i] <= best + 1e-9 ? 1 : 0;
@@ -154,6 +169,11 @@ int main(int argc, char **argv)
     std::printf("%-18s %14.3f %11.2f%% %14.3f   (planning from scratch, same queries)\n", "GridHVG (A*+HVG)",
                 gridHvgLength / solved, 100.0 * (gridHvgLength / solved / rawLength - 1.0),
                 gridHvgMicros / solved / 1000.0);
+    std::printf(
+        "hvg engine, means a path: %.1f input points, %.1f scan origins, %.1f graph vertices, %.1f "
+        "line-of-sight tests; scan %.3f ms, graph %.3f ms, search %.3f ms\n",
+        statPoints / solved, statOrigins / solved, statVertices / solved, statTests / solved,
+        statScan / solved / 1000.0, statGraph / solved / 1000.0, statSearch / solved / 1000.0);
     std::printf("hvg longer than simplifyMax on %d of %d paths (simplifyMax's shortcuts left the homotopy class)\n",
                 hvgLongerThanMax, solved);
     return 0;
