@@ -28,6 +28,12 @@ bool segmentValid(const Grid& grid, const Point& a, const Point& b);
 /// a pinch from one free wedge into the other. On failure, *why (if given) says what and where.
 bool pathValid(const Grid& grid, const Path& path, std::string* why = nullptr);
 
+/// Locally shortest: the path turns only at lattice points, and at each turn the open inner angle
+/// meets a blocked cell (no shortcut near the turn). A valid locally shortest path is the shortest
+/// of its homotopy class (geodesics of the universal cover are unique), so this with the class
+/// word below certifies the homotopic oracle independently.
+bool isTaut(const Grid& grid, const Path& path, std::string* why = nullptr);
+
 /// The Euclidean shortest path from s to g: Dijkstra on the visibility graph of s, g, the convex
 /// corners and the pinch vertices (state = vertex and wedge at a pinch). Practical to ~100x100.
 /// Throws hvg::Error if s or g is not in the closure of a free cell.

@@ -55,6 +55,17 @@ TEST(ExactSegment, AgreesWithTheEngineOnRandomSegments) {
   }
 }
 
+TEST(ExactTaut, TurnsOnlyAroundBlockedCells) {
+  const Grid g = gridFromRows({".....", ".....", "..@..", ".....", "....."});
+  EXPECT_TRUE(isTaut(g, {{0, 2}, {3, 2}, {5, 3}}));   // wraps (3, 2) with the block inside
+  EXPECT_FALSE(isTaut(g, {{0, 2}, {3, 2}, {5, 1}}));  // turns away from it
+  EXPECT_FALSE(isTaut(g, {{0, 0}, {1, 1}, {2, 0}}));  // a free vertex
+  EXPECT_FALSE(isTaut(g, {{0, 2}, {3, 2}, {1, 2}}));  // turns back
+  EXPECT_TRUE(isTaut(g, {{0, 2}, {2, 2}, {3, 2}}));   // straight on
+  EXPECT_FALSE(isTaut(g, {{0, 2}, {2.5, 2}, {5, 3}}));
+  EXPECT_TRUE(isTaut(g, {{5, 3}, {3, 2}, {0, 2}}));  // the mirror
+}
+
 TEST(ExactGlobal, OpenMapIsStraight) {
   const Grid g(5, 3);
   const ExactPath r = globalShortestPath(g, {0, 0}, {5, 3});
@@ -189,6 +200,9 @@ TEST(ExactCrossCheck, RandomMaps) {
     ASSERT_LE(hp.length, pathLength(*p) + 1e-9) << what;
     ASSERT_GE(hp.length, opt.length - 1e-9) << what;
     ASSERT_NEAR(homotopicShortestPath(g, hp.path).length, hp.length, 1e-9) << what;
+    ASSERT_TRUE(isTaut(g, hp.path, &why)) << why << what;
+    ASSERT_TRUE(isTaut(g, opt.path, &why)) << why << what;
+    if (p->size() > 2) EXPECT_FALSE(isTaut(g, *p) && pathLength(*p) > hp.length + 1e-9) << what;
     ++checked;
   }
   EXPECT_GT(checked, 100);

@@ -187,4 +187,47 @@ bool pathValid(const Grid& grid, const Path& path, std::string* why) {
   return true;
 }
 
+bool isTaut(const Grid& grid, const Path& path, std::string* why) {
+  std::vector<Point> p;
+  for (const Point& q : path)
+    if (p.empty() || q != p.back()) p.push_back(q);
+  for (size_t i = 1; i + 1 < p.size(); ++i) {
+    Point prev = p[i - 1], next = p[i + 1];
+    const Point& v = p[i];
+    int o = orient(prev, v, next.x, next.y);
+    if (o == 0) {
+      const bool forward =
+          (next.x - v.x) * (v.x - prev.x) >= 0 && (next.y - v.y) * (v.y - prev.y) >= 0;
+      if (forward) continue;  // straight on
+      if (why) *why = "the path turns back at " + fmt(v);
+      return false;
+    }
+    if (o < 0) std::swap(prev, next);  // mirror a right turn into a left one
+    bool blocked = false;
+    if (isInt(v.x) && isInt(v.y)) {
+      const uint8_t m = cellMask(grid, static_cast<int>(v.x), static_cast<int>(v.y));
+      // Quadrant cones, counter-clockwise from a to b: SW, SE, NW, NE (mask bit order).
+      static const int kA[4][2] = {{-1, 0}, {0, -1}, {0, 1}, {1, 0}};
+      static const int kB[4][2] = {{0, -1}, {1, 0}, {-1, 0}, {0, 1}};
+      for (int q = 0; q < 4 && !blocked; ++q) {
+        if (!(m & (1 << q))) continue;
+        const double ax = v.x + kA[q][0], ay = v.y + kA[q][1];
+        const double bx = v.x + kB[q][0], by = v.y + kB[q][1];
+        // Inner cone: counter-clockwise from d_out = next - v to -d_in = prev - v.
+        const bool aInInner = orient(v, next, ax, ay) > 0 && orient(prev, v, ax, ay) > 0;
+        const bool outInQuad =
+            orient(v, {ax, ay}, next.x, next.y) > 0 && orient(v, next, bx, by) > 0;
+        const bool same = orient(v, next, ax, ay) == 0 &&
+                          (next.x - v.x) * kA[q][0] + (next.y - v.y) * kA[q][1] > 0;
+        blocked = aInInner || outInQuad || same;
+      }
+    }
+    if (!blocked) {
+      if (why) *why = "the path turns at " + fmt(v) + " with no blocked cell inside the turn";
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace hvg::exact

@@ -93,6 +93,10 @@ std::string checkPath(const Grid& grid, const Path& path, const exact::ExactPath
     // The oracle itself, checked independently: valid, same ends, same class as the input.
     if (!exact::pathValid(grid, hom.path, &exactWhy) || !validatePath(grid, hom.path).valid())
       why << "ORACLE: homotopic path invalid: " << exactWhy << "\n";
+    if (!exact::isTaut(grid, hom.path, &exactWhy))
+      why << "ORACLE: homotopic path not locally shortest: " << exactWhy << "\n";
+    if (!exact::isTaut(grid, global.path, &exactWhy))
+      why << "ORACLE: global path not locally shortest: " << exactWhy << "\n";
     if (hom.path.front() != path.front() || hom.path.back() != path.back())
       why << "ORACLE: homotopic path does not join the input's ends\n";
     std::vector<int> wp, wh, wr;
