@@ -208,5 +208,34 @@ TEST(ExactCrossCheck, RandomMaps) {
   EXPECT_GT(checked, 100);
 }
 
+// The size the oracles are meant for: 100 x 100 at 10, 25 and 40 %.
+TEST(ExactCrossCheck, HundredByHundred) {
+  std::mt19937_64 rng(5);
+  int checked = 0;
+  for (const double density : {0.10, 0.25, 0.40}) {
+    const Grid g = hvg::test::randomGrid(100, 100, density, 77);
+    const Vertex s = hvg::test::randomFreeVertex(g, rng);
+    const Vertex t = hvg::test::randomFreeVertex(g, rng);
+    const auto p = hvg::test::randomDetour(g, s, t, 2, rng);
+    const ExactPath opt = globalShortestPath(g, toPoint(s), toPoint(t));
+    ASSERT_EQ(opt.found, hvg::test::latticeAStar(g, s, t).has_value());
+    if (!p) continue;  // a waypoint (or g) out of reach
+    HomotopicOracle oracle(g);
+    const ExactPath hp = oracle.shortest(*p);
+    std::string why;
+    EXPECT_NEAR(oracle.shortest(opt.path).length, opt.length, 1e-9);
+    EXPECT_TRUE(isTaut(g, hp.path, &why)) << why;
+    EXPECT_TRUE(pathValid(g, hp.path, &why)) << why;
+    EXPECT_LE(hp.length, pathLength(*p) + 1e-9);
+    EXPECT_GE(hp.length, opt.length - 1e-9);
+    const HomotopyWord words(g);
+    std::vector<int> a, b;
+    ASSERT_TRUE(words.word(*p, a) && words.word(hp.path, b));
+    EXPECT_EQ(a, b);
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
+}
+
 }  // namespace
 }  // namespace hvg::exact
