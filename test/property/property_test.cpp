@@ -111,9 +111,9 @@ void report(const char* name, const PropertyStats& stats) {
 }
 
 TEST(Property, SmallMaps) {
-  const PropertyStats s = runInstances(1, 1500, 8, 24);
+  const PropertyStats s = runInstances(1, 2500, 8, 24);
   report("small", s);
-  EXPECT_GT(s.instances, 1000u);
+  EXPECT_GT(s.instances, 1800u);
 }
 
 TEST(Property, MediumMaps) {
