@@ -4,13 +4,17 @@
 // the same for 1, 2 and 8 threads. HVG_SOAK=N runs N instances in the Soak test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <fstream>
+#include <functional>
 #include <iostream>
 #include <random>
 #include <string>
 
 #include "exact.h"
 #include "hvg/geometry/path_validator.h"
+#include "hvg/io/movingai.h"
 #include "hvg/search/astar.h"
 #include "hvg/search/jps.h"
 #include "path_gen.h"
@@ -20,8 +24,10 @@
 namespace hvg::test {
 namespace {
 
-// Runs instances [first, first + count) with sizes in [minSize, maxSize]; returns the stats.
-PropertyStats runInstances(uint64_t first, size_t count, int minSize, int maxSize) {
+using MapMaker = std::function<Grid(uint64_t seed, std::mt19937_64& rng)>;
+
+// Runs instances [first, first + count) on maps from make; returns the stats.
+PropertyStats runInstances(uint64_t first, size_t count, const MapMaker& make) {
   PropertyStats stats;
   Engines engines;
   size_t reported = 0;
@@ -30,11 +36,7 @@ PropertyStats runInstances(uint64_t first, size_t count, int minSize, int maxSiz
       std::cout << "[property progress " << seed - first << "/" << count << "] " << stats.summary()
                 << std::endl;
     std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + 17);
-    const int span = maxSize - minSize + 1;
-    const int w = minSize + static_cast<int>(rng() % static_cast<uint64_t>(span));
-    const int h = minSize + static_cast<int>(rng() % static_cast<uint64_t>(span));
-    const double density = 0.10 + 0.35 * static_cast<double>(rng() % 1001) / 1000.0;
-    const Grid grid = randomGrid(w, h, density, seed);
+    const Grid grid = make(seed, rng);
     if (grid.freeCount() == 0) continue;
     const Vertex s = randomFreeVertex(grid, rng);
     const Vertex g = randomFreeVertex(grid, rng);
@@ -105,6 +107,17 @@ PropertyStats runInstances(uint64_t first, size_t count, int minSize, int maxSiz
   return stats;
 }
 
+// Random maps, W and H uniform in [minSize, maxSize], density uniform in 10-45 %.
+PropertyStats runInstances(uint64_t first, size_t count, int minSize, int maxSize) {
+  return runInstances(first, count, [=](uint64_t seed, std::mt19937_64& rng) {
+    const int span = maxSize - minSize + 1;
+    const int w = minSize + static_cast<int>(rng() % static_cast<uint64_t>(span));
+    const int h = minSize + static_cast<int>(rng() % static_cast<uint64_t>(span));
+    const double density = 0.10 + 0.35 * static_cast<double>(rng() % 1001) / 1000.0;
+    return randomGrid(w, h, density, seed);
+  });
+}
+
 void report(const char* name, const PropertyStats& stats) {
   std::cout << "[property " << name << "] " << stats.summary() << std::endl;
   EXPECT_EQ(stats.failures, 0u) << stats.summary();
@@ -126,6 +139,31 @@ TEST(Property, LargeMaps) {
   const PropertyStats s = runInstances(200001, 100, 45, 64);
   report("large", s);
   EXPECT_GT(s.instances, 40u);
+}
+
+// Windows (32..64 cells a side) of the benchmark maps: long walls, rooms, corridors, doors.
+TEST(Property, BenchmarkMapWindows) {
+  if (!haveSharedMaps()) GTEST_SKIP() << "no shared maps at " << sharedMapsDir();
+  std::vector<Grid> maps;
+  for (const char* name : {"maze/maze512-1-0.map", "room/8room_000.map", "room/32room_000.map",
+                           "bg512/AR0011SR.map", "bg512/AR0500SR.map"}) {
+    const std::string path = sharedMapsDir() + "/" + name;
+    if (std::ifstream(path).good()) maps.push_back(readMovingAiMap(path));
+  }
+  if (maps.empty()) GTEST_SKIP() << "none of the benchmark maps is there";
+  const PropertyStats s = runInstances(300001, 600, [&](uint64_t seed, std::mt19937_64& rng) {
+    const Grid& m = maps[seed % maps.size()];
+    const int w = std::min(m.width(), 32 + static_cast<int>(rng() % 33));
+    const int h = std::min(m.height(), 32 + static_cast<int>(rng() % 33));
+    const int x0 = static_cast<int>(rng() % static_cast<uint64_t>(m.width() - w + 1));
+    const int y0 = static_cast<int>(rng() % static_cast<uint64_t>(m.height() - h + 1));
+    std::vector<uint8_t> cells(static_cast<size_t>(w) * h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) cells[static_cast<size_t>(y) * w + x] = m.blocked(x0 + x, y0 + y);
+    return Grid(w, h, cells);
+  });
+  report("benchmark windows", s);
+  EXPECT_GT(s.instances, 300u);
 }
 
 TEST(Property, Soak) {
