@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -32,6 +33,13 @@ double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
+// CPU time of the calling thread: on a shared machine it does not count time spent preempted.
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
 struct Query {
   hvg::Vertex s;
   hvg::Vertex g;
@@ -49,6 +57,7 @@ struct Row {
   size_t queries = 0;
   size_t returnedInput = 0;
   double astarMs = 0, hvg1Ms = 0, hvg2Ms = 0;
+  double astarCpuMs = 0, hvg1CpuMs = 0;  // thread CPU time (single-threaded runs only)
   double scanMs = 0, graphMs = 0, searchMs = 0;
   double lengthRatio = 0;  // sum of HVG / A* length
   double vertices = 0, tested = 0, kept = 0, pathPoints = 0;
@@ -158,13 +167,17 @@ void runClass(const std::string& cls, const std::vector<std::string>& mapFiles,
     for (const Query& q : queries) {
       if (done == limit) break;
       auto t = Clock::now();
+      double c = threadCpuMs();
       const hvg::SearchResult sr = astar.search(q.s, q.g);
       const double aMs = msSince(t);
+      const double aCpu = threadCpuMs() - c;
       if (!sr.found || sr.path.size() < 2) continue;
       const hvg::Path input = hvg::toPath(sr.path);
       t = Clock::now();
+      c = threadCpuMs();
       const hvg::HvgResult r1 = one.run(grid, input);
       const double h1 = msSince(t);
+      const double h1Cpu = threadCpuMs() - c;
       t = Clock::now();
       const hvg::HvgResult r2 = two.run(grid, input);
       const double h2 = msSince(t);
@@ -178,6 +191,8 @@ void runClass(const std::string& cls, const std::vector<std::string>& mapFiles,
       ++row.queries;
       ++done;
       row.astarMs += aMs;
+      row.astarCpuMs += aCpu;
+      row.hvg1CpuMs += h1Cpu;
       row.hvg1Ms += h1;
       row.hvg2Ms += h2;
       row.scanMs += r1.stats.scanMicros / 1000;
@@ -265,22 +280,25 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::printf("%-16s %5s %6s %9s %9s %9s %8s %8s %9s %8s %8s %8s %5s %s\n", "class", "maps",
-              "query", "A*_ms", "hvg1_ms", "hvg2_ms", "hvg/A*", "2T_gain", "len/A*", "|V|", "tests",
-              "kept", "fallb", "same/valid");
+  std::printf("%-14s %4s %5s %9s %9s %9s %7s %7s %8s %8s %8s %7s %7s %9s %5s %s\n", "class", "maps",
+              "query", "A*_ms", "hvg1_ms", "hvg2_ms", "hvg/A*", "2T_gain", "A*_cpu", "hvg1_cpu",
+              "cpu_rat", "len/A*", "|V|", "tests", "fallb", "same/valid");
   std::ostringstream out;
-  out << "class,maps,queries,astar_ms,hvg1_ms,hvg2_ms,hvg1_over_astar,speedup_2t,"
-         "length_ratio,scan_ms,graph_ms,search_ms,input_points,vertices,edges_tested,edges_kept,"
-         "returned_input,identical,valid\n";
+  out << "class,maps,queries,astar_ms,hvg1_ms,hvg2_ms,hvg1_over_astar,speedup_2t,astar_cpu_ms,"
+         "hvg1_cpu_ms,hvg1_over_astar_cpu,length_ratio,scan_ms,graph_ms,search_ms,input_points,"
+         "vertices,edges_tested,edges_kept,returned_input,identical,valid\n";
   for (const Row& r : rows) {
     const double q = static_cast<double>(r.queries);
     std::printf(
-        "%-16s %5zu %6zu %9.3f %9.3f %9.3f %8.4f %8.3f %9.5f %8.1f %8.0f %8.0f %5zu %s/%s\n",
+        "%-14s %4zu %5zu %9.3f %9.3f %9.3f %7.3f %7.3f %8.3f %8.3f %8.4f %7.4f %7.1f %9.0f %5zu "
+        "%s/%s\n",
         r.cls.c_str(), r.maps, r.queries, r.astarMs / q, r.hvg1Ms / q, r.hvg2Ms / q,
-        r.hvg1Ms / r.astarMs, r.hvg1Ms / r.hvg2Ms, r.lengthRatio / q, r.vertices / q, r.tested / q,
-        r.kept / q, r.returnedInput, r.identical ? "yes" : "NO", r.valid ? "yes" : "NO");
+        r.hvg1Ms / r.astarMs, r.hvg1Ms / r.hvg2Ms, r.astarCpuMs / q, r.hvg1CpuMs / q,
+        r.hvg1CpuMs / r.astarCpuMs, r.lengthRatio / q, r.vertices / q, r.tested / q,
+        r.returnedInput, r.identical ? "yes" : "NO", r.valid ? "yes" : "NO");
     out << r.cls << ',' << r.maps << ',' << r.queries << ',' << r.astarMs / q << ',' << r.hvg1Ms / q
         << ',' << r.hvg2Ms / q << ',' << r.hvg1Ms / r.astarMs << ',' << r.hvg1Ms / r.hvg2Ms << ','
+        << r.astarCpuMs / q << ',' << r.hvg1CpuMs / q << ',' << r.hvg1CpuMs / r.astarCpuMs << ','
         << r.lengthRatio / q << ',' << r.scanMs / q << ',' << r.graphMs / q << ',' << r.searchMs / q
         << ',' << r.pathPoints / q << ',' << r.vertices / q << ',' << r.tested / q << ','
         << r.kept / q << ',' << r.returnedInput << ',' << (r.identical ? 1 : 0) << ','
