@@ -105,6 +105,11 @@ void checkCombination(const std::string& planner, const std::string& post) {
                      planner + " returns an any-angle path; use astar, wastar or jps with it");
 }
 
+void checkWeight(double w) {
+  if (!std::isfinite(w) || w < 1.0)
+    throw UsageError("--weight: expected a finite number >= 1, got " + exact(w));
+}
+
 std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight) {
   checkPlannerName(name);
 #ifdef HVG_CLI_HAVE_PLANNERS

@@ -45,6 +45,8 @@ void checkPostName(const std::string& name);
 /// Throws UsageError for a pair that cannot work: stringpull takes a grid path (unit and diagonal
 /// moves), which the any-angle planners (theta, lazytheta, anya) do not return.
 void checkCombination(const std::string& planner, const std::string& post);
+/// Throws UsageError unless w is a finite weight >= 1 (--weight).
+void checkWeight(double w);
 /// The search named name (checked with checkPlannerName).
 std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight);
 

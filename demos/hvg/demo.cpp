@@ -79,7 +79,8 @@ void addDemoCommand(CLI::App& app, Action* action) {
   sub->add_option("--map", args->map, "Another map (default: the bundled Berlin_0_256.map)");
   sub->add_option("--start", args->start, "Start lattice point X,Y (default 41,156)");
   sub->add_option("--goal", args->goal, "Goal lattice point X,Y (default 252,233)");
-  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)");
+  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)")
+      ->check(CLI::Range(0u, 1024u));
   sub->callback([args, action] { *action = [args] { return runDemo(*args); }; });
 }
 

@@ -31,6 +31,8 @@ int runGen(const GenArgs& a, bool haveSize, bool haveWidth, bool haveHeight) {
     throw UsageError("a " + std::to_string(width) + " x " + std::to_string(height) +
                      " map is too large (at most 4e8 cells)");
   const double pct = a.density;
+  if (!std::isfinite(pct) || pct < 0 || pct > 100)
+    throw UsageError("--density: expected a percentage 0..100, got " + exact(pct));
   const bool integralPct = std::floor(pct) == pct;
 
   std::string out = a.out;

@@ -29,6 +29,7 @@ int runPlan(const PlanArgs& a) {
   checkPlannerName(a.planner);
   checkPostName(a.post);
   checkCombination(a.planner, a.post);
+  checkWeight(a.weight);
   const Vertex start = parseLatticePoint("--start", a.start);
   const Vertex goal = parseLatticePoint("--goal", a.goal);
   ImageOptions image;
@@ -77,7 +78,8 @@ void addPlanCommand(CLI::App& app, Action* action) {
   sub->add_option("--planner", args->planner,
                   "Grid search: " + join(plannerNames()) + " (default astar)");
   sub->add_option("--post", args->post, "Post-processor: " + join(postNames()) + " (default hvg)");
-  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)");
+  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)")
+      ->check(CLI::Range(0u, 1024u));
   sub->add_option("--weight", args->weight, "Weight of wastar (default 3)")
       ->check(CLI::Range(1.0, 1e9));
   sub->add_option("--svg", args->svg, "Write a picture as SVG");

@@ -24,7 +24,7 @@ struct ScenArgs {
   std::string post = "hvg";
   unsigned threads = 0;
   double weight = 3.0;
-  size_t limit = 0;
+  long long limit = 0;
   std::string csv;
   std::string paths;
 };
@@ -62,10 +62,12 @@ int runScen(const ScenArgs& a) {
   checkPlannerName(a.planner);
   checkPostName(a.post);
   checkCombination(a.planner, a.post);
+  checkWeight(a.weight);
   const Grid grid = readMap(a.map);
   std::vector<ScenarioQuery> queries = readScenario(a.scen);
   checkScenario(queries, grid, a.scen);
-  const size_t total = a.limit > 0 && a.limit < queries.size() ? a.limit : queries.size();
+  const size_t limit = static_cast<size_t>(a.limit);
+  const size_t total = limit > 0 && limit < queries.size() ? limit : queries.size();
 
   std::ofstream csv;
   std::ofstream paths;
@@ -170,10 +172,12 @@ void addScenCommand(CLI::App& app, Action* action) {
   sub->add_option("--planner", args->planner,
                   "Grid search: " + join(plannerNames()) + " (default astar)");
   sub->add_option("--post", args->post, "Post-processor: " + join(postNames()) + " (default hvg)");
-  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)");
+  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)")
+      ->check(CLI::Range(0u, 1024u));
   sub->add_option("--weight", args->weight, "Weight of wastar (default 3)")
       ->check(CLI::Range(1.0, 1e9));
-  sub->add_option("--limit", args->limit, "Only the first K queries (0 = all)");
+  sub->add_option("--limit", args->limit, "Only the first K queries (0 = all)")
+      ->check(CLI::Range(0LL, 1000000000LL));
   sub->add_option("--csv", args->csv,
                   "Write one CSV row per query: index,sx,sy,gx,gy,octile,grid_length,"
                   "final_length,vertices,search_us,post_us");

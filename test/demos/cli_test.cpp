@@ -182,6 +182,33 @@ TEST_F(CliTest, StringPullingAnAnyAnglePathIsAUsageError) {
   }
 }
 
+TEST_F(CliTest, NumbersOutOfRangeAreUsageErrors) {
+  const std::string map = writeSmallMap();
+  const std::string scen = writeSmallScen();
+  const std::vector<std::string> plan{"plan", "--map", map, "--start", "0,0", "--goal", "11,7"};
+  auto with = [](std::vector<std::string> args, std::vector<std::string> more) {
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  };
+  for (const auto& extra :
+       std::vector<std::vector<std::string>>{{"--threads", "5000"},
+                                             {"--threads", "-2"},
+                                             {"--planner", "wastar", "--weight", "0.5"},
+                                             {"--planner", "wastar", "--weight", "nan"},
+                                             {"--planner", "wastar", "--weight", "inf"},
+                                             {"--threshold", "300"}}) {
+    const CliRun r = hvg(with(plan, extra));
+    EXPECT_EQ(r.code, 2) << extra[extra.size() - 1] << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, extra[extra.size() - 2])) << r.err;
+  }
+  const CliRun limit = hvg({"scen", "--map", map, "--scen", scen, "--limit", "-1"});
+  EXPECT_EQ(limit.code, 2) << limit.err;
+  EXPECT_TRUE(contains(limit.err, "--limit")) << limit.err;
+  const CliRun density = hvg({"gen", "--size", "10", "--density", "nan"});
+  EXPECT_EQ(density.code, 2) << density.err;
+  EXPECT_TRUE(contains(density.err, "--density")) << density.err;
+}
+
 TEST_F(CliTest, MissingMapIsAUsageError) {
   const CliRun r = hvg({"plan", "--start", "0,0", "--goal", "1,1"});
   EXPECT_EQ(r.code, 2);
