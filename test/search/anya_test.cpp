@@ -168,6 +168,23 @@ TEST(Anya, AlongObstacleEdgesButNotBetweenBlockedCells) {
   EXPECT_NEAR(r2.length, oracle.shortest({0, 2}, {6, 1}), 1e-9);
 }
 
+TEST(Anya, NeverAlongAnEdgeBetweenBlockedCellsOrTheBorderBesideOne) {
+  // Cells (1..3, 0) and (1..3, 1) blocked: the row y = 1 between x = 1 and x = 4 runs between
+  // blocked cells. Cell (2, 0) of the second map is blocked: the map border y = 0 beside it is
+  // not passable either.
+  const Grid crack = gridFromRows({".@@@..", ".@@@..", "......", "......"});
+  const Grid border = gridFromRows({"..@...", "......", "......"});
+  for (const Grid* g : {&crack, &border}) {
+    const Vertex s{0, g == &crack ? 1 : 0}, t{5, g == &crack ? 1 : 0};
+    Anya anya(*g);
+    const VisibilityOracle oracle(*g);
+    const SearchResult r = anya.search(s, t);
+    expectValid(*g, r, s, t);
+    EXPECT_GT(r.length, 5.0 + 1e-9);
+    EXPECT_NEAR(r.length, oracle.shortest(s, t), 1e-9);
+  }
+}
+
 TEST(Anya, UnreachableGoal) {
   const Grid g = gridFromRows({"..@..", "..@..", "..@.."});
   Anya anya(g);
