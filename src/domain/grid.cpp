@@ -1,5 +1,7 @@
 #include "hvg/domain/grid.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <limits>
 
 #include "hvg/util/error.h"
@@ -21,8 +23,20 @@ Grid::Grid(int width, int height) {
   // Start all blocked (border and padding bits included), then free the map's cells.
   rows_.assign(static_cast<size_t>(height + 2) * rowWords_, ~uint64_t{0});
   cols_.assign(static_cast<size_t>(width + 2) * colWords_, ~uint64_t{0});
+  // A map row (or column) is its border bits set and bits 1..n clear; build one and copy it.
+  auto pattern = [](int n, size_t words) {
+    std::vector<uint64_t> p(words, ~uint64_t{0});
+    for (size_t i = 1; i <= static_cast<size_t>(n); ++i) p[i >> 6] &= ~(uint64_t{1} << (i & 63));
+    return p;
+  };
+  const std::vector<uint64_t> row = pattern(width, rowWords_);
+  const std::vector<uint64_t> col = pattern(height, colWords_);
   for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) setBlocked(x, y, false);
+    std::copy(row.begin(), row.end(),
+              rows_.begin() + static_cast<std::ptrdiff_t>((y + 1) * rowWords_));
+  for (int x = 0; x < width; ++x)
+    std::copy(col.begin(), col.end(),
+              cols_.begin() + static_cast<std::ptrdiff_t>((x + 1) * colWords_));
 }
 
 Grid::Grid(int width, int height, const std::vector<uint8_t>& blocked) : Grid(width, height) {
@@ -55,10 +69,14 @@ void Grid::setBlocked(int x, int y, bool value) {
 }
 
 size_t Grid::freeCount() const {
-  size_t n = 0;
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) n += free(x, y) ? 1 : 0;
-  return n;
+  size_t blockedBits = 0;  // map cells only: count a row's set bits, minus its two border bits
+  for (int y = 0; y < height_; ++y) {
+    const uint64_t* r = rowBits(y);
+    size_t n = 0;
+    for (size_t w = 0; w < rowWords_; ++w) n += static_cast<size_t>(__builtin_popcountll(r[w]));
+    blockedBits += n - (rowWords_ * 64 - static_cast<size_t>(width_));
+  }
+  return static_cast<size_t>(width_) * static_cast<size_t>(height_) - blockedBits;
 }
 
 bool Grid::inFreeClosure(const Point& p) const {
@@ -116,9 +134,9 @@ int Grid::firstBlockedInRow(int y, int x0, int x1) const {
   if (x0 > x1) return x1 + 1;
   if (y < 0 || y >= height_ || x0 < 0 || x0 >= width_) return x0;
   const int hi = x1 < width_ ? x1 : width_;  // column width_ is the blocked border
-  const int found =
-      static_cast<int>(firstInRange(rowBits(y), static_cast<size_t>(x0 + 1),
-                                    static_cast<size_t>(hi + 1))) - 1;
+  const int found = static_cast<int>(firstInRange(rowBits(y), static_cast<size_t>(x0 + 1),
+                                                  static_cast<size_t>(hi + 1))) -
+                    1;
   return found <= x1 ? found : x1 + 1;
 }
 
@@ -126,9 +144,9 @@ int Grid::firstBlockedInColumn(int x, int y0, int y1) const {
   if (y0 > y1) return y1 + 1;
   if (x < 0 || x >= width_ || y0 < 0 || y0 >= height_) return y0;
   const int hi = y1 < height_ ? y1 : height_;  // row height_ is the blocked border
-  const int found =
-      static_cast<int>(firstInRange(columnBits(x), static_cast<size_t>(y0 + 1),
-                                    static_cast<size_t>(hi + 1))) - 1;
+  const int found = static_cast<int>(firstInRange(columnBits(x), static_cast<size_t>(y0 + 1),
+                                                  static_cast<size_t>(hi + 1))) -
+                    1;
   return found <= y1 ? found : y1 + 1;
 }
 
