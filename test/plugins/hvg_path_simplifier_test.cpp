@@ -7,7 +7,9 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -155,6 +157,37 @@ TEST_P(SimplifierOnMaps, RrtConnectPathsBecomeValidAndBeatSimplifyMaxWithinTheir
   RecordProperty("solved", solved);
   RecordProperty("strictly_shorter_than_simplifyMax", strictlyShorter);
   RecordProperty("simplifyMax_left_the_class", otherClass);
+}
+
+TEST_P(SimplifierOnMaps, RrtStarAndPrmPathsAreAcceptedToo) {
+  if (!hvg::test::haveSharedMaps())
+    GTEST_SKIP() << "no shared maps at " << hvg::test::sharedMapsDir();
+  const std::string file = hvg::test::sharedMapsDir() + "/street/256/Boston_0_256.map";
+  auto map = std::make_shared<ob::GridMap>(hvg::readMovingAiMap(file));
+  const std::vector<hvg::ScenarioQuery> queries = hvg::readScenario(file + ".scen");
+  const hvg::ScenarioQuery& q = queries[queries.size() - 1];
+  int checked = 0;
+  for (int which = 0; which < 2; ++which) {
+    auto ss = og::makeGridSimpleSetup(map, GetParam());
+    if (which == 0)
+      ss->setPlanner(std::make_shared<og::RRTstar>(ss->getSpaceInformation()));
+    else
+      ss->setPlanner(std::make_shared<og::PRM>(ss->getSpaceInformation()));
+    ob::ScopedState<> start(ss->getStateSpace());
+    ob::ScopedState<> goal(ss->getStateSpace());
+    setState(map, ss, start.get(), {q.startX + 0.5, q.startY + 0.5});
+    setState(map, ss, goal.get(), {q.goalX + 0.5, q.goalY + 0.5});
+    ss->setStartAndGoalStates(start, goal);
+    if (ss->solve(1.0) != ob::PlannerStatus::EXACT_SOLUTION) continue;
+    og::PathGeometric path = ss->getSolutionPath();
+    const double before = map->planarLength(path);
+    og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+    simplifier.hvg(path);
+    EXPECT_TRUE(hvg::validatePath(map->getGrid(), map->cellPath(path)).valid());
+    EXPECT_LE(map->planarLength(path), before + 1e-9);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2) << "RRT* or PRM found no path in 1 s";
 }
 
 class SimplifierHand : public ::testing::Test {
