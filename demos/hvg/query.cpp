@@ -1,6 +1,7 @@
 #include "query.h"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -23,7 +24,8 @@ std::string hvgLine(const HvgStats& s) {
       << micros(s.searchMicros) << ", total " << micros(s.totalMicros) << "; |V_h| "
       << s.horizontalCorners << ", |V_v| " << s.verticalCorners << ", |V_HVG| " << s.graphVertices
       << ", edges " << s.edgesKept << " of " << s.edgesTested << " tested, " << s.scanOrigins
-      << " scan origins" << (s.returnedInput ? "; returned the input unchanged" : "");
+      << " scan origins" << (s.returnedInput ? "; returned the input unchanged" : "")
+      << (s.outputRejected ? " (its graph path failed validatePath)" : "");
   return out.str();
 }
 
@@ -97,18 +99,24 @@ nlohmann::ordered_json queryJson(const Grid& grid, const QueryNames& names, cons
       {"length", run.finalLength}, {"vertices", run.finalPath.size()}, {"micros", run.post.micros}};
   if (run.post.isHvg) {
     const HvgStats& h = run.post.stats;
-    post["hvg"] = {{"scan_micros", h.scanMicros},
-                   {"graph_micros", h.graphMicros},
-                   {"search_micros", h.searchMicros},
-                   {"total_micros", h.totalMicros},
-                   {"input_points", h.inputPoints},
-                   {"scan_origins", h.scanOrigins},
-                   {"horizontal_corners", h.horizontalCorners},
-                   {"vertical_corners", h.verticalCorners},
-                   {"graph_vertices", h.graphVertices},
-                   {"edges_tested", h.edgesTested},
-                   {"edges_kept", h.edgesKept},
-                   {"returned_input", h.returnedInput}};
+    post["hvg"] = {
+        {"scan_micros", h.scanMicros},
+        {"graph_micros", h.graphMicros},
+        {"search_micros", h.searchMicros},
+        {"total_micros", h.totalMicros},
+        {"input_points", h.inputPoints},
+        {"scan_origins", h.scanOrigins},
+        {"path_corners", h.pathCorners},
+        {"horizontal_corners", h.horizontalCorners},
+        {"vertical_corners", h.verticalCorners},
+        {"graph_vertices", h.graphVertices},
+        {"edges_tested", h.edgesTested},
+        {"edges_kept", h.edgesKept},
+        {"expanded", h.expanded},
+        {"graph_length", std::isfinite(h.graphLength) ? nlohmann::ordered_json(h.graphLength)
+                                                      : nlohmann::ordered_json(nullptr)},
+        {"returned_input", h.returnedInput},
+        {"output_rejected", h.outputRejected}};
   }
   j["postprocessing"] = post;
   j["length"] = run.finalLength;

@@ -84,6 +84,8 @@ int runScen(const ScenArgs& a) {
   size_t found = 0;
   size_t invalid = 0;
   size_t longer = 0;
+  size_t returnedInput = 0;
+  size_t rejected = 0;
   size_t firstInvalid = 0;
   std::string firstInvalidReason;
   double octileSum = 0.0;
@@ -104,6 +106,8 @@ int runScen(const ScenArgs& a) {
       finalSum += run.finalLength;
       postMicros += run.post.micros;
       if (run.finalLength > run.search.length * (1 + 1e-12)) ++longer;
+      returnedInput += run.post.isHvg && run.post.stats.returnedInput;
+      rejected += run.post.isHvg && run.post.stats.outputRejected;
       if (!run.check.valid() && invalid++ == 0) {
         firstInvalid = i;
         firstInvalidReason = run.check.message;
@@ -148,6 +152,9 @@ int runScen(const ScenArgs& a) {
     std::cout << "check     " << found - invalid << " of " << found
               << " final paths valid (validatePath); " << longer
               << " longer than their grid path\n";
+    if (a.post == "hvg")
+      std::cout << "hvg       " << returnedInput << " returned their input unchanged (" << rejected
+                << " because the graph's path failed validatePath)\n";
   }
   if (!a.csv.empty()) std::cout << "csv       " << a.csv << "\n";
   if (!a.paths.empty()) std::cout << "paths     " << a.paths << "\n";
