@@ -15,9 +15,9 @@ struct SearchResult {
   /// Start to goal. Grid searches give every lattice vertex visited; any-angle searches their
   /// turning points.
   LatticePath path;
-  double length = 0.0;  ///< Euclidean length of path (octile length for a grid path)
-  size_t expanded = 0;  ///< nodes expanded
-  size_t generated = 0; ///< nodes pushed on the open list
+  double length = 0.0;   ///< Euclidean length of path (octile length for a grid path)
+  size_t expanded = 0;   ///< nodes expanded
+  size_t generated = 0;  ///< nodes pushed on the open list
 };
 
 class GridSearch {
