@@ -14,10 +14,6 @@
 namespace hvg {
 namespace {
 
-bool touchesFree(const Grid& g, const Vertex& v) {
-  return g.vertexMask(v.x, v.y) != (kCellSW | kCellSE | kCellNW | kCellNE);
-}
-
 TEST(Greedy, StraightensAStaircaseInFreeSpace) {
   const Grid g(8, 8);
   const Path in = toPath(LatticePath{{0, 0}, {1, 0}, {2, 1}, {3, 1}, {4, 2}, {5, 2}, {6, 3}});
@@ -83,15 +79,8 @@ TEST(Greedy, ValidAndNeverLongerOnRandomGrids) {
     AStar astar(g);
     Anya anya(g);
     for (int q = 0; q < 10; ++q) {
-      Vertex s, t;
-      do {
-        s = {static_cast<int>(rng() % static_cast<uint64_t>(w + 1)),
-             static_cast<int>(rng() % static_cast<uint64_t>(h + 1))};
-      } while (!touchesFree(g, s));
-      do {
-        t = {static_cast<int>(rng() % static_cast<uint64_t>(w + 1)),
-             static_cast<int>(rng() % static_cast<uint64_t>(h + 1))};
-      } while (!touchesFree(g, t));
+      const Vertex s = test::randomFreeVertex(g, rng);
+      const Vertex t = test::randomFreeVertex(g, rng);
       const SearchResult grid = astar.search(s, t);
       if (!grid.found) continue;
       ++instances;

@@ -15,10 +15,6 @@
 namespace hvg {
 namespace {
 
-bool touchesFree(const Grid& g, const Vertex& v) {
-  return g.vertexMask(v.x, v.y) != (kCellSW | kCellSE | kCellNW | kCellNE);
-}
-
 // Every interior point is a convex corner whose blocked cell lies inside the turn.
 void expectTurnsOnlyAtObstacleCorners(const Grid& g, const Path& p) {
   for (size_t i = 1; i + 1 < p.size(); ++i) {
@@ -71,15 +67,8 @@ TEST(StringPull, ValidNeverLongerAndNoFreeSpaceTurnsOnRandomGrids) {
     AStar astar(g);
     Anya anya(g);
     for (int q = 0; q < 10; ++q) {
-      Vertex s, t;
-      do {
-        s = {static_cast<int>(rng() % static_cast<uint64_t>(w + 1)),
-             static_cast<int>(rng() % static_cast<uint64_t>(h + 1))};
-      } while (!touchesFree(g, s));
-      do {
-        t = {static_cast<int>(rng() % static_cast<uint64_t>(w + 1)),
-             static_cast<int>(rng() % static_cast<uint64_t>(h + 1))};
-      } while (!touchesFree(g, t));
+      const Vertex s = test::randomFreeVertex(g, rng);
+      const Vertex t = test::randomFreeVertex(g, rng);
       const SearchResult grid = astar.search(s, t);
       if (!grid.found) continue;
       ++instances;

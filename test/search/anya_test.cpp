@@ -99,10 +99,6 @@ class VisibilityOracle {
   std::vector<uint8_t> sees_;
 };
 
-bool touchesFree(const Grid& g, const Vertex& v) {
-  return g.vertexMask(v.x, v.y) != (kCellSW | kCellSE | kCellNW | kCellNE);
-}
-
 void expectValid(const Grid& grid, const SearchResult& r, const Vertex& s, const Vertex& g) {
   ASSERT_TRUE(r.found);
   ASSERT_FALSE(r.path.empty());
@@ -216,15 +212,8 @@ TEST(Anya, MatchesBruteForceOnRandomGrids) {
     const VisibilityOracle oracle(g);
     Anya anya(g);
     for (int q = 0; q < 8; ++q) {
-      Vertex s, t;
-      do {
-        s = {static_cast<int>(rng() % static_cast<uint64_t>(w + 1)),
-             static_cast<int>(rng() % static_cast<uint64_t>(h + 1))};
-      } while (!touchesFree(g, s));
-      do {
-        t = {static_cast<int>(rng() % static_cast<uint64_t>(w + 1)),
-             static_cast<int>(rng() % static_cast<uint64_t>(h + 1))};
-      } while (!touchesFree(g, t));
+      const Vertex s = test::randomFreeVertex(g, rng);
+      const Vertex t = test::randomFreeVertex(g, rng);
       const double best = oracle.shortest(s, t);
       const SearchResult r = anya.search(s, t);
       ++instances;

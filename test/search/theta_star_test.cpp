@@ -13,10 +13,6 @@
 namespace hvg {
 namespace {
 
-bool touchesFree(const Grid& g, const Vertex& v) {
-  return g.vertexMask(v.x, v.y) != (kCellSW | kCellSE | kCellNW | kCellNE);
-}
-
 void expectValid(const Grid& grid, const SearchResult& r, const Vertex& s, const Vertex& g) {
   ASSERT_TRUE(r.found);
   ASSERT_FALSE(r.path.empty());
@@ -101,15 +97,8 @@ TEST(ThetaStar, ValidAndNeverShorterThanAnyaOnRandomGrids) {
     LazyThetaStar lazy(g);
     Anya anya(g);
     for (int q = 0; q < 10; ++q) {
-      Vertex s, t;
-      do {
-        s = {static_cast<int>(rng() % static_cast<uint64_t>(w + 1)),
-             static_cast<int>(rng() % static_cast<uint64_t>(h + 1))};
-      } while (!touchesFree(g, s));
-      do {
-        t = {static_cast<int>(rng() % static_cast<uint64_t>(w + 1)),
-             static_cast<int>(rng() % static_cast<uint64_t>(h + 1))};
-      } while (!touchesFree(g, t));
+      const Vertex s = test::randomFreeVertex(g, rng);
+      const Vertex t = test::randomFreeVertex(g, rng);
       const SearchResult best = anya.search(s, t);
       for (GridSearch* srch : {static_cast<GridSearch*>(&theta), static_cast<GridSearch*>(&lazy)}) {
         const SearchResult r = srch->search(s, t);

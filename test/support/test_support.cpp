@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "hvg/util/error.h"
+
 namespace hvg::test {
 
 std::string sharedMapsDir() {
@@ -21,6 +23,17 @@ Grid randomGrid(int w, int h, double density, uint64_t seed) {
     for (int x = 0; x < w; ++x)
       if (static_cast<double>(rng() >> 11) * 0x1.0p-53 < density) g.setBlocked(x, y, true);
   return g;
+}
+
+Vertex randomFreeVertex(const Grid& g, std::mt19937_64& rng) {
+  if (g.freeCount() == 0) throw Error("randomFreeVertex: the grid has no free cell");
+  const auto w = static_cast<uint64_t>(g.width() + 1);
+  const auto h = static_cast<uint64_t>(g.height() + 1);
+  while (true) {
+    const int x = static_cast<int>(rng() % w);
+    const int y = static_cast<int>(rng() % h);
+    if (g.vertexMask(x, y) != (kCellSW | kCellSE | kCellNW | kCellNE)) return {x, y};
+  }
 }
 
 }  // namespace hvg::test

@@ -19,4 +19,8 @@ std::string sourceDir();
 /// A w x h grid with each cell blocked with probability density, from a seeded std::mt19937_64.
 Grid randomGrid(int w, int h, double density, uint64_t seed);
 
+/// A uniformly drawn lattice vertex of g touching at least one free cell (draws x, then y, from
+/// rng until one does). Throws hvg::Error if g has no free cell.
+Vertex randomFreeVertex(const Grid& g, std::mt19937_64& rng);
+
 }  // namespace hvg::test
