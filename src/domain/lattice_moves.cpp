@@ -6,15 +6,24 @@ bool canMove(const Grid& g, const Vertex& v, int dir) {
   const int x = v.x;
   const int y = v.y;
   switch (dir) {
-    case kE: return g.free(x, y) || g.free(x, y - 1);
-    case kN: return g.free(x - 1, y) || g.free(x, y);
-    case kW: return g.free(x - 1, y) || g.free(x - 1, y - 1);
-    case kS: return g.free(x - 1, y - 1) || g.free(x, y - 1);
-    case kNE: return g.free(x, y);
-    case kNW: return g.free(x - 1, y);
-    case kSW: return g.free(x - 1, y - 1);
-    case kSE: return g.free(x, y - 1);
-    default: return false;
+    case kE:
+      return g.free(x, y) || g.free(x, y - 1);
+    case kN:
+      return g.free(x - 1, y) || g.free(x, y);
+    case kW:
+      return g.free(x - 1, y) || g.free(x - 1, y - 1);
+    case kS:
+      return g.free(x - 1, y - 1) || g.free(x, y - 1);
+    case kNE:
+      return g.free(x, y);
+    case kNW:
+      return g.free(x - 1, y);
+    case kSW:
+      return g.free(x - 1, y - 1);
+    case kSE:
+      return g.free(x, y - 1);
+    default:
+      return false;
   }
 }
 

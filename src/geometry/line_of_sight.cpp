@@ -23,9 +23,9 @@ int orient(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t px, int64_t p
   return (c > 0) - (c < 0);
 }
 int orient(double ax, double ay, double bx, double by, int64_t px, int64_t py) {
-  return static_cast<int>(CGAL::orientation(Kernel::Point_2(ax, ay), Kernel::Point_2(bx, by),
-                                            Kernel::Point_2(static_cast<double>(px),
-                                                            static_cast<double>(py))));
+  return static_cast<int>(
+      CGAL::orientation(Kernel::Point_2(ax, ay), Kernel::Point_2(bx, by),
+                        Kernel::Point_2(static_cast<double>(px), static_cast<double>(py))));
 }
 
 int64_t floorOf(int64_t v) { return v; }
@@ -175,9 +175,12 @@ SegmentCheck check(const Grid& grid, T ax, T ay, T bx, T by) {
 
 const char* describe(SegmentRule rule) {
   switch (rule) {
-    case SegmentRule::kValid: return "valid";
-    case SegmentRule::kNotFinite: return "has a coordinate that is not a finite number";
-    case SegmentRule::kCrossesBlockedCell: return "meets the interior of a blocked cell";
+    case SegmentRule::kValid:
+      return "valid";
+    case SegmentRule::kNotFinite:
+      return "has a coordinate that is not a finite number";
+    case SegmentRule::kCrossesBlockedCell:
+      return "meets the interior of a blocked cell";
     case SegmentRule::kBetweenBlockedCells:
       return "passes between two blocked cells (a shared edge, the map border, or a pinch)";
   }

@@ -54,12 +54,11 @@ PathCheck validatePath(const Grid& grid, const Path& path) {
       const bool cross = s.rule == SegmentRule::kCrossesBlockedCell;
       std::string where = cross ? " at cell (" : " at (";
       where += std::to_string(s.x) + ", " + std::to_string(s.y) + ")";
-      return fail(cross ? PathRule::kSegmentCrossesBlockedCell
-                        : PathRule::kSegmentBetweenBlockedCells,
-                  seg,
-                  "segment " + std::to_string(seg) + " " + fmtPoint(a) + " -> " + fmtPoint(b) +
-                      " " + describe(s.rule) + where,
-                  s);
+      return fail(
+          cross ? PathRule::kSegmentCrossesBlockedCell : PathRule::kSegmentBetweenBlockedCells, seg,
+          "segment " + std::to_string(seg) + " " + fmtPoint(a) + " -> " + fmtPoint(b) + " " +
+              describe(s.rule) + where,
+          s);
     }
     if (k < 2 || !isLattice(a)) continue;
     // Pinch rule at a, entered from path[at[k - 2]] and left towards b.

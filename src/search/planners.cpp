@@ -30,13 +30,16 @@ const std::vector<SearchEntry>& registry() {
        [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
          return std::make_unique<JumpPointSearch>(g);
        }},
-      {"theta", [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
+      {"theta",
+       [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
          return std::make_unique<ThetaStar>(g);
        }},
-      {"lazytheta", [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
+      {"lazytheta",
+       [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
          return std::make_unique<LazyThetaStar>(g);
        }},
-      {"anya", [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
+      {"anya",
+       [](const Grid& g, double) -> std::unique_ptr<GridSearch> {
          return std::make_unique<Anya>(g);
        }},
   };

@@ -41,7 +41,8 @@ class Grid {
 
   /// Which of the four cells around lattice vertex (x, y) are blocked (VertexCell bits).
   uint8_t vertexMask(int x, int y) const {
-    return static_cast<uint8_t>((blocked(x - 1, y - 1) ? kCellSW : 0) | (blocked(x, y - 1) ? kCellSE : 0) |
+    return static_cast<uint8_t>((blocked(x - 1, y - 1) ? kCellSW : 0) |
+                                (blocked(x, y - 1) ? kCellSE : 0) |
                                 (blocked(x - 1, y) ? kCellNW : 0) | (blocked(x, y) ? kCellNE : 0));
   }
   /// A lattice vertex with exactly one blocked cell among its four.
@@ -74,9 +75,7 @@ class Grid {
   const uint64_t* rowBits(int y) const { return &rows_[static_cast<size_t>(y + 1) * rowWords_]; }
   size_t rowWords() const { return rowWords_; }
   /// Column-major bits: column x (-1..W) is columnWords() words; bit (y + 1) is cell (x, y).
-  const uint64_t* columnBits(int x) const {
-    return &cols_[static_cast<size_t>(x + 1) * colWords_];
-  }
+  const uint64_t* columnBits(int x) const { return &cols_[static_cast<size_t>(x + 1) * colWords_]; }
   size_t columnWords() const { return colWords_; }
 
   /// The map as text, one row a line, '.' free and '@' blocked, row y = 0 first.

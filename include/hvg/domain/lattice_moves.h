@@ -24,7 +24,8 @@ bool canMove(const Grid& grid, const Vertex& v, int dir);
 
 /// Which free wedge of a pinch vertex (mask from Grid::vertexMask) the direction (dx, dy) points
 /// into: 0 or 1, or -1 if the vertex is no pinch or the direction points into a blocked cell.
-/// Wedges are closed quadrants; each axis direction belongs to the wedge of the free cell it borders.
+/// Wedges are closed quadrants; each axis direction belongs to the wedge of the free cell it
+/// borders.
 int pinchWedge(uint8_t mask, double dx, double dy);
 
 /// A path that arrived at v by a move in direction arrivedBy may leave it in direction leaveBy:

@@ -13,7 +13,8 @@ enum class SegmentRule : uint8_t {
   kValid,
   kNotFinite,            ///< an endpoint has a NaN or infinite coordinate
   kCrossesBlockedCell,   ///< rule (a): it meets the interior of a blocked cell
-  kBetweenBlockedCells,  ///< rule (b): it passes between two blocked cells (shared edge, border, pinch)
+  kBetweenBlockedCells,  ///< rule (b): it passes between two blocked cells (shared edge, border,
+                         ///< pinch)
 };
 
 /// A short English description of the rule.

@@ -14,13 +14,13 @@ namespace hvg {
 /// Which rule a path breaks.
 enum class PathRule : uint8_t {
   kValid,
-  kEmpty,                        ///< the path has no point
-  kNotFinite,                    ///< a point has a NaN or infinite coordinate
-  kStartNotFree,                 ///< the start is not in the closure of a free cell
-  kGoalNotFree,                  ///< the goal is not in the closure of a free cell
-  kSegmentCrossesBlockedCell,    ///< a segment meets the interior of a blocked cell
-  kSegmentBetweenBlockedCells,   ///< a segment passes between two blocked cells
-  kSqueezesThroughPinch,         ///< the path bends at a pinch from one free wedge into the other
+  kEmpty,                       ///< the path has no point
+  kNotFinite,                   ///< a point has a NaN or infinite coordinate
+  kStartNotFree,                ///< the start is not in the closure of a free cell
+  kGoalNotFree,                 ///< the goal is not in the closure of a free cell
+  kSegmentCrossesBlockedCell,   ///< a segment meets the interior of a blocked cell
+  kSegmentBetweenBlockedCells,  ///< a segment passes between two blocked cells
+  kSqueezesThroughPinch,        ///< the path bends at a pinch from one free wedge into the other
 };
 
 /// The verdict on a path. index is the segment (points index and index + 1) or the point at

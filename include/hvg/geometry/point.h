@@ -29,7 +29,9 @@ inline bool operator<(const Vertex& a, const Vertex& b) {
   return a.y != b.y ? a.y < b.y : a.x < b.x;
 }
 
-inline Point toPoint(const Vertex& v) { return {static_cast<double>(v.x), static_cast<double>(v.y)}; }
+inline Point toPoint(const Vertex& v) {
+  return {static_cast<double>(v.x), static_cast<double>(v.y)};
+}
 
 /// True if both coordinates are integers (the point is a lattice vertex).
 inline bool isLattice(const Point& p) { return std::floor(p.x) == p.x && std::floor(p.y) == p.y; }

@@ -92,7 +92,7 @@ class AStar : public GridSearch {
     uint32_t stamp = 0;  // 2 * generation (open) or 2 * generation + 1 (closed)
   };
   struct Entry {
-    double f;    // g + weight * h
+    double f;  // g + weight * h
     double g;
     int32_t fs;  // exact f when the weight is 1: straight part
     int32_t fd;  //                               diagonal part
