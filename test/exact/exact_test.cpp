@@ -202,7 +202,9 @@ TEST(ExactCrossCheck, RandomMaps) {
     ASSERT_NEAR(homotopicShortestPath(g, hp.path).length, hp.length, 1e-9) << what;
     ASSERT_TRUE(isTaut(g, hp.path, &why)) << why << what;
     ASSERT_TRUE(isTaut(g, opt.path, &why)) << why << what;
-    if (p->size() > 2) EXPECT_FALSE(isTaut(g, *p) && pathLength(*p) > hp.length + 1e-9) << what;
+    if (p->size() > 2) {
+      EXPECT_FALSE(isTaut(g, *p) && pathLength(*p) > hp.length + 1e-9) << what;
+    }
     ++checked;
   }
   EXPECT_GT(checked, 100);

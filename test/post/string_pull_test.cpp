@@ -67,8 +67,8 @@ TEST(StringPull, ValidNeverLongerAndNoFreeSpaceTurnsOnRandomGrids) {
     AStar astar(g);
     Anya anya(g);
     for (int q = 0; q < 10; ++q) {
-      const Vertex s = test::randomFreeVertex(g, rng);
-      const Vertex t = test::randomFreeVertex(g, rng);
+      const Vertex s = test::randomVertexTouchingFree(g, rng);
+      const Vertex t = test::randomVertexTouchingFree(g, rng);
       const SearchResult grid = astar.search(s, t);
       if (!grid.found) continue;
       ++instances;

@@ -212,8 +212,8 @@ TEST(Anya, MatchesBruteForceOnRandomGrids) {
     const VisibilityOracle oracle(g);
     Anya anya(g);
     for (int q = 0; q < 8; ++q) {
-      const Vertex s = test::randomFreeVertex(g, rng);
-      const Vertex t = test::randomFreeVertex(g, rng);
+      const Vertex s = test::randomVertexTouchingFree(g, rng);
+      const Vertex t = test::randomVertexTouchingFree(g, rng);
       const double best = oracle.shortest(s, t);
       const SearchResult r = anya.search(s, t);
       ++instances;

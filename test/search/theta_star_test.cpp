@@ -97,8 +97,8 @@ TEST(ThetaStar, ValidAndNeverShorterThanAnyaOnRandomGrids) {
     LazyThetaStar lazy(g);
     Anya anya(g);
     for (int q = 0; q < 10; ++q) {
-      const Vertex s = test::randomFreeVertex(g, rng);
-      const Vertex t = test::randomFreeVertex(g, rng);
+      const Vertex s = test::randomVertexTouchingFree(g, rng);
+      const Vertex t = test::randomVertexTouchingFree(g, rng);
       const SearchResult best = anya.search(s, t);
       for (GridSearch* srch : {static_cast<GridSearch*>(&theta), static_cast<GridSearch*>(&lazy)}) {
         const SearchResult r = srch->search(s, t);

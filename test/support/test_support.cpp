@@ -25,8 +25,8 @@ Grid randomGrid(int w, int h, double density, uint64_t seed) {
   return g;
 }
 
-Vertex randomFreeVertex(const Grid& g, std::mt19937_64& rng) {
-  if (g.freeCount() == 0) throw Error("randomFreeVertex: the grid has no free cell");
+Vertex randomVertexTouchingFree(const Grid& g, std::mt19937_64& rng) {
+  if (g.freeCount() == 0) throw Error("randomVertexTouchingFree: the grid has no free cell");
   const auto w = static_cast<uint64_t>(g.width() + 1);
   const auto h = static_cast<uint64_t>(g.height() + 1);
   while (true) {

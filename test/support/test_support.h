@@ -21,6 +21,6 @@ Grid randomGrid(int w, int h, double density, uint64_t seed);
 
 /// A uniformly drawn lattice vertex of g touching at least one free cell (draws x, then y, from
 /// rng until one does). Throws hvg::Error if g has no free cell.
-Vertex randomFreeVertex(const Grid& g, std::mt19937_64& rng);
+Vertex randomVertexTouchingFree(const Grid& g, std::mt19937_64& rng);
 
 }  // namespace hvg::test
