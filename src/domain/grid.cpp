@@ -53,8 +53,8 @@ void Grid::setBlocked(int x, int y, bool value) {
   if (x < 0 || y < 0 || x >= width_ || y >= height_)
     throw Error("cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
                 std::to_string(width_) + " x " + std::to_string(height_) + " grid");
-  const size_t rx = static_cast<size_t>(x + 1);
-  const size_t cy = static_cast<size_t>(y + 1);
+  const size_t rx = static_cast<size_t>(x) + 1;
+  const size_t cy = static_cast<size_t>(y) + 1;
   uint64_t& rw = rows_[cy * rowWords_ + (rx >> 6)];
   uint64_t& cw = cols_[rx * colWords_ + (cy >> 6)];
   const uint64_t rbit = uint64_t{1} << (rx & 63);
@@ -121,21 +121,21 @@ size_t Grid::firstInRange(const uint64_t* bits, size_t lo, size_t hi) {
 bool Grid::anyBlockedInColumn(int x, int y0, int y1) const {
   if (y0 > y1) return false;
   if (x < 0 || x >= width_ || y0 < 0 || y1 >= height_) return true;
-  return anyInRange(columnBits(x), static_cast<size_t>(y0 + 1), static_cast<size_t>(y1 + 1));
+  return anyInRange(columnBits(x), static_cast<size_t>(y0) + 1, static_cast<size_t>(y1) + 1);
 }
 
 bool Grid::anyBlockedInRow(int y, int x0, int x1) const {
   if (x0 > x1) return false;
   if (y < 0 || y >= height_ || x0 < 0 || x1 >= width_) return true;
-  return anyInRange(rowBits(y), static_cast<size_t>(x0 + 1), static_cast<size_t>(x1 + 1));
+  return anyInRange(rowBits(y), static_cast<size_t>(x0) + 1, static_cast<size_t>(x1) + 1);
 }
 
 int Grid::firstBlockedInRow(int y, int x0, int x1) const {
   if (x0 > x1) return x1 + 1;
   if (y < 0 || y >= height_ || x0 < 0 || x0 >= width_) return x0;
   const int hi = x1 < width_ ? x1 : width_;  // column width_ is the blocked border
-  const int found = static_cast<int>(firstInRange(rowBits(y), static_cast<size_t>(x0 + 1),
-                                                  static_cast<size_t>(hi + 1))) -
+  const int found = static_cast<int>(firstInRange(rowBits(y), static_cast<size_t>(x0) + 1,
+                                                  static_cast<size_t>(hi) + 1)) -
                     1;
   return found <= x1 ? found : x1 + 1;
 }
@@ -144,8 +144,8 @@ int Grid::firstBlockedInColumn(int x, int y0, int y1) const {
   if (y0 > y1) return y1 + 1;
   if (x < 0 || x >= width_ || y0 < 0 || y0 >= height_) return y0;
   const int hi = y1 < height_ ? y1 : height_;  // row height_ is the blocked border
-  const int found = static_cast<int>(firstInRange(columnBits(x), static_cast<size_t>(y0 + 1),
-                                                  static_cast<size_t>(hi + 1))) -
+  const int found = static_cast<int>(firstInRange(columnBits(x), static_cast<size_t>(y0) + 1,
+                                                  static_cast<size_t>(hi) + 1)) -
                     1;
   return found <= y1 ? found : y1 + 1;
 }

@@ -30,7 +30,7 @@ class Grid {
   /// Cell (x, y) is blocked; cells outside the map are blocked.
   bool blocked(int x, int y) const {
     if (x < 0 || y < 0 || x >= width_ || y >= height_) return true;
-    const size_t i = static_cast<size_t>(x + 1);
+    const size_t i = static_cast<size_t>(x) + 1;
     return (rows_[static_cast<size_t>(y + 1) * rowWords_ + (i >> 6)] >> (i & 63)) & 1U;
   }
   bool free(int x, int y) const { return !blocked(x, y); }
