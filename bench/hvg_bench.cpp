@@ -63,7 +63,17 @@ struct Row {
   double vertices = 0, tested = 0, kept = 0, pathPoints = 0;
   bool identical = true;
   bool valid = true;
+  std::vector<double> astarSamples, hvg1Samples, hvg2Samples, gainSamples;  // per query, wall ms
 };
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
+  const double hi = v[m];
+  if (v.size() % 2 == 1) return hi;
+  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
+}
 
 // The `count` longest queries of a scenario (the last buckets), lattice vertex = top-left corner.
 std::vector<Query> scenarioQueries(const std::string& scen, const hvg::Grid& grid, size_t count) {
@@ -195,6 +205,10 @@ void runClass(const std::string& cls, const std::vector<std::string>& mapFiles,
       row.hvg1CpuMs += h1Cpu;
       row.hvg1Ms += h1;
       row.hvg2Ms += h2;
+      row.astarSamples.push_back(aMs);
+      row.hvg1Samples.push_back(h1);
+      row.hvg2Samples.push_back(h2);
+      row.gainSamples.push_back(h1 / h2);
       row.scanMs += r1.stats.scanMicros / 1000;
       row.graphMs += r1.stats.graphMicros / 1000;
       row.searchMs += r1.stats.searchMicros / 1000;
@@ -283,10 +297,12 @@ int main(int argc, char** argv) {
   std::printf("%-14s %4s %5s %9s %9s %9s %7s %7s %8s %8s %8s %7s %7s %9s %5s %s\n", "class", "maps",
               "query", "A*_ms", "hvg1_ms", "hvg2_ms", "hvg/A*", "2T_gain", "A*_cpu", "hvg1_cpu",
               "cpu_rat", "len/A*", "|V|", "tests", "fallb", "same/valid");
+  std::ostringstream medians;  // medians over the queries of each class, printed after the means
   std::ostringstream out;
   out << "class,maps,queries,astar_ms,hvg1_ms,hvg2_ms,hvg1_over_astar,speedup_2t,astar_cpu_ms,"
          "hvg1_cpu_ms,hvg1_over_astar_cpu,length_ratio,scan_ms,graph_ms,search_ms,input_points,"
-         "vertices,edges_tested,edges_kept,returned_input,identical,valid\n";
+         "vertices,edges_tested,edges_kept,returned_input,identical,valid,median_astar_ms,"
+         "median_hvg1_ms,median_hvg2_ms,median_speedup_2t\n";
   for (const Row& r : rows) {
     const double q = static_cast<double>(r.queries);
     std::printf(
@@ -302,8 +318,16 @@ int main(int argc, char** argv) {
         << r.lengthRatio / q << ',' << r.scanMs / q << ',' << r.graphMs / q << ',' << r.searchMs / q
         << ',' << r.pathPoints / q << ',' << r.vertices / q << ',' << r.tested / q << ','
         << r.kept / q << ',' << r.returnedInput << ',' << (r.identical ? 1 : 0) << ','
-        << (r.valid ? 1 : 0) << '\n';
+        << (r.valid ? 1 : 0) << ',' << median(r.astarSamples) << ',' << median(r.hvg1Samples) << ','
+        << median(r.hvg2Samples) << ',' << median(r.gainSamples) << '\n';
+    char line[256];
+    std::snprintf(line, sizeof line, "%-14s %9.3f %9.3f %9.3f %9.3f %9.3f\n", r.cls.c_str(),
+                  median(r.astarSamples), median(r.hvg1Samples), median(r.hvg2Samples),
+                  median(r.hvg1Samples) / median(r.astarSamples), median(r.gainSamples));
+    medians << line;
   }
+  std::printf("\nmedians per query (wall ms)\n%-14s %9s %9s %9s %9s %9s\n%s", "class", "A*", "hvg1",
+              "hvg2", "hvg1/A*", "2T_gain", medians.str().c_str());
   if (!csv.empty()) {
     std::ofstream f(csv);
     if (!f) {
