@@ -5,6 +5,8 @@
 // passes through one. The rules and their derivation are in docs/baselines.md.
 #include "hvg/search/anya.h"
 
+#include "hvg/search/astar.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -351,8 +353,8 @@ void Anya::expandCone(uint32_t m) {
 }
 
 SearchResult Anya::search(const Vertex& start, const Vertex& goal) {
-  checkSearchEndpoint(grid_, start, "start", name());
-  checkSearchEndpoint(grid_, goal, "goal", name());
+  search_detail::checkEndpoint(grid_, start, "start", name());
+  search_detail::checkEndpoint(grid_, goal, "goal", name());
   SearchResult result;
   if (start == goal) {
     result.found = true;

@@ -1,5 +1,7 @@
 #include "hvg/search/theta_star.h"
 
+#include "hvg/search/astar.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,17 +12,6 @@
 #include "hvg/util/error.h"
 
 namespace hvg {
-
-void checkSearchEndpoint(const Grid& grid, const Vertex& v, const char* which,
-                         const char* searchName) {
-  const std::string where = "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ")";
-  if (!grid.contains(v))
-    throw Error(std::string(searchName) + ": the " + which + " " + where +
-                " is outside the map [0, " + std::to_string(grid.width()) + "] x [0, " +
-                std::to_string(grid.height()) + "]");
-  if (grid.vertexMask(v.x, v.y) == (kCellSW | kCellSE | kCellNW | kCellNE))
-    throw Error(std::string(searchName) + ": the " + which + " " + where + " touches no free cell");
-}
 
 namespace {
 constexpr double kSqrt2 = 1.41421356237309504880;
@@ -83,8 +74,8 @@ AnyAngleLatticeSearch::Entry AnyAngleLatticeSearch::pop() {
 }
 
 SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& goal) {
-  checkSearchEndpoint(grid_, start, "start", name());
-  checkSearchEndpoint(grid_, goal, "goal", name());
+  search_detail::checkEndpoint(grid_, start, "start", name());
+  search_detail::checkEndpoint(grid_, goal, "goal", name());
   SearchResult result;
   if (start == goal) {
     result.found = true;

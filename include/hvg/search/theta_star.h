@@ -71,9 +71,4 @@ class LazyThetaStar : public AnyAngleLatticeSearch {
   const char* name() const override { return "lazytheta"; }
 };
 
-/// Throws hvg::Error unless v is a lattice vertex of the map touching a free cell; which is
-/// "start" or "goal", searchName the search's name (both appear in the message).
-void checkSearchEndpoint(const Grid& grid, const Vertex& v, const char* which,
-                         const char* searchName);
-
 }  // namespace hvg
