@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "exact.h"
+#include "exact_internal.h"
 
 namespace hvg::test {
 
@@ -22,27 +23,7 @@ uint8_t maskAt(const Grid& g, int x, int y) {
 bool pinch(uint8_t m) { return m == 9 || m == 6; }
 
 // Free quadrant (0 SW, 1 SE, 2 NW, 3 NE) of direction d at a pinch.
-int quadrant(uint8_t m, int dx, int dy) {
-  int a = -1, b = -1;
-  if (dx < 0 && dy < 0)
-    a = 0;
-  else if (dx > 0 && dy < 0)
-    a = 1;
-  else if (dx < 0 && dy > 0)
-    a = 2;
-  else if (dx > 0 && dy > 0)
-    a = 3;
-  else if (dx == 0) {
-    a = dy > 0 ? 2 : 0;
-    b = dy > 0 ? 3 : 1;
-  } else {
-    a = dx > 0 ? 1 : 0;
-    b = dx > 0 ? 3 : 2;
-  }
-  if (!(m & (1 << a))) return a;
-  if (b >= 0 && !(m & (1 << b))) return b;
-  return -1;
-}
+int quadrant(uint8_t m, int dx, int dy) { return hvg::exact::freeQuadrantOf(m, dx, dy); }
 
 // A move from (x, y) in direction d is allowed by the cells beside it.
 bool moveOk(const Grid& g, int x, int y, int d) {
