@@ -16,6 +16,7 @@
 #include "hvg/geometry/line_of_sight.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
+#include "support/search_checks.h"
 #include "support/test_support.h"
 
 namespace hvg {
@@ -99,21 +100,13 @@ class VisibilityOracle {
   std::vector<uint8_t> sees_;
 };
 
-void expectValid(const Grid& grid, const SearchResult& r, const Vertex& s, const Vertex& g) {
-  ASSERT_TRUE(r.found);
-  ASSERT_FALSE(r.path.empty());
-  EXPECT_EQ(r.path.front(), s);
-  EXPECT_EQ(r.path.back(), g);
-  const PathCheck c = validatePath(grid, r.path);
-  EXPECT_TRUE(c.valid()) << c.message << "\n" << grid.toString();
-  EXPECT_NEAR(r.length, pathLength(r.path), 1e-9);
-}
+using test::expectValidSearch;
 
 TEST(Anya, StraightLineInFreeSpace) {
   const Grid g(10, 10);
   Anya anya(g);
   const SearchResult r = anya.search({0, 0}, {7, 3});
-  expectValid(g, r, {0, 0}, {7, 3});
+  expectValidSearch(g, r, {0, 0}, {7, 3});
   EXPECT_EQ(r.path.size(), 2u);
   EXPECT_NEAR(r.length, std::hypot(7.0, 3.0), 1e-12);
 }
@@ -132,7 +125,7 @@ TEST(Anya, AroundAWall) {
   const Grid g = gridFromRows({"..@..", "..@..", "..@..", "..@..", ".....", "....."});
   Anya anya(g);
   const SearchResult r = anya.search({0, 0}, {5, 0});
-  expectValid(g, r, {0, 0}, {5, 0});
+  expectValidSearch(g, r, {0, 0}, {5, 0});
   EXPECT_NEAR(r.length, std::hypot(2.0, 4.0) + 1.0 + std::hypot(2.0, 4.0), 1e-9);
 }
 
@@ -144,7 +137,7 @@ TEST(Anya, NeverThroughAPinch) {
   ASSERT_TRUE(g.isPinch(2, 2));
   Anya anya(g);
   const SearchResult r = anya.search({1, 3}, {3, 1});
-  expectValid(g, r, {1, 3}, {3, 1});
+  expectValidSearch(g, r, {1, 3}, {3, 1});
   EXPECT_GT(r.length, std::hypot(2.0, 2.0) + 1e-9);
   const VisibilityOracle oracle(g);
   EXPECT_NEAR(r.length, oracle.shortest({1, 3}, {3, 1}), 1e-9);
@@ -157,10 +150,10 @@ TEST(Anya, AlongObstacleEdgesButNotBetweenBlockedCells) {
   Anya anya(g);
   const VisibilityOracle oracle(g);
   const SearchResult r = anya.search({0, 1}, {5, 4});
-  expectValid(g, r, {0, 1}, {5, 4});
+  expectValidSearch(g, r, {0, 1}, {5, 4});
   EXPECT_NEAR(r.length, oracle.shortest({0, 1}, {5, 4}), 1e-9);
   const SearchResult r2 = anya.search({0, 2}, {6, 1});
-  expectValid(g, r2, {0, 2}, {6, 1});
+  expectValidSearch(g, r2, {0, 2}, {6, 1});
   EXPECT_NEAR(r2.length, oracle.shortest({0, 2}, {6, 1}), 1e-9);
 }
 
@@ -175,7 +168,7 @@ TEST(Anya, NeverAlongAnEdgeBetweenBlockedCellsOrTheBorderBesideOne) {
     Anya anya(*g);
     const VisibilityOracle oracle(*g);
     const SearchResult r = anya.search(s, t);
-    expectValid(*g, r, s, t);
+    expectValidSearch(*g, r, s, t);
     EXPECT_GT(r.length, 5.0 + 1e-9);
     EXPECT_NEAR(r.length, oracle.shortest(s, t), 1e-9);
   }
@@ -222,7 +215,7 @@ TEST(Anya, MatchesBruteForceOnRandomGrids) {
           << g.toString();
       if (!r.found) continue;
       ++reachable;
-      expectValid(g, r, s, t);
+      expectValidSearch(g, r, s, t);
       ASSERT_NEAR(r.length, best, 1e-9)
           << "map " << map << " s=(" << s.x << "," << s.y << ") g=(" << t.x << "," << t.y << ")\n"
           << g.toString();

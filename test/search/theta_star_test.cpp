@@ -8,20 +8,13 @@
 #include "hvg/geometry/path_validator.h"
 #include "hvg/search/anya.h"
 #include "hvg/util/error.h"
+#include "support/search_checks.h"
 #include "support/test_support.h"
 
 namespace hvg {
 namespace {
 
-void expectValid(const Grid& grid, const SearchResult& r, const Vertex& s, const Vertex& g) {
-  ASSERT_TRUE(r.found);
-  ASSERT_FALSE(r.path.empty());
-  EXPECT_EQ(r.path.front(), s);
-  EXPECT_EQ(r.path.back(), g);
-  const PathCheck c = validatePath(grid, r.path);
-  EXPECT_TRUE(c.valid()) << c.message << "\n" << grid.toString();
-  EXPECT_NEAR(r.length, pathLength(r.path), 1e-9);
-}
+using test::expectValidSearch;
 
 TEST(ThetaStar, Names) {
   const Grid g(3, 3);
@@ -35,7 +28,7 @@ TEST(ThetaStar, StraightLineInFreeSpace) {
   LazyThetaStar lazy(g);
   for (GridSearch* s : {static_cast<GridSearch*>(&theta), static_cast<GridSearch*>(&lazy)}) {
     const SearchResult r = s->search({1, 1}, {10, 4});
-    expectValid(g, r, {1, 1}, {10, 4});
+    expectValidSearch(g, r, {1, 1}, {10, 4});
     EXPECT_EQ(r.path.size(), 2u) << s->name();
     EXPECT_NEAR(r.length, std::hypot(9.0, 3.0), 1e-12);
   }
@@ -77,11 +70,11 @@ TEST(ThetaStar, RespectsPinches) {
   const double best = anya.search({1, 3}, {3, 1}).length;
   for (GridSearch* s : {static_cast<GridSearch*>(&theta), static_cast<GridSearch*>(&lazy)}) {
     const SearchResult r = s->search({1, 3}, {3, 1});
-    expectValid(g, r, {1, 3}, {3, 1});
+    expectValidSearch(g, r, {1, 3}, {3, 1});
     EXPECT_GE(r.length, best - 1e-9);
     // Starting and ending at the pinch itself is allowed.
-    expectValid(g, s->search({2, 2}, {0, 0}), {2, 2}, {0, 0});
-    expectValid(g, s->search({4, 4}, {2, 2}), {4, 4}, {2, 2});
+    expectValidSearch(g, s->search({2, 2}, {0, 0}), {2, 2}, {0, 0});
+    expectValidSearch(g, s->search({4, 4}, {2, 2}), {4, 4}, {2, 2});
   }
 }
 
@@ -105,7 +98,7 @@ TEST(ThetaStar, ValidAndNeverShorterThanAnyaOnRandomGrids) {
         ASSERT_EQ(r.found, best.found) << srch->name() << "\n" << g.toString();
         if (!r.found) continue;
         ++instances;
-        expectValid(g, r, s, t);
+        expectValidSearch(g, r, s, t);
         ASSERT_GE(r.length, best.length - 1e-9) << srch->name();
         // Deterministic and memory reuse does not leak between queries.
         const SearchResult again = srch->search(s, t);
