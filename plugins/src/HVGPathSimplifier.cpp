@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "hvg/geometry/length.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
 #include "hvg_ompl/GridValidityChecker.h"
@@ -138,7 +139,8 @@ namespace ompl
             if (!check.valid())
                 return hvg(path);  // warns and leaves it
 
-            const double inputLength = map->planarLength(path);
+            // Lengths are compared exactly on the cell-frame polylines (hvg::isNotLonger).
+            const hvg::Path input = map->cellPath(path);
             PathGeometric taut(path);
             hvg(taut);
             const hvg::HvgStats tautStats = lastStats_;
@@ -148,12 +150,13 @@ namespace ompl
             if (hvg::validatePath(map->getGrid(), map->cellPath(shortcut)).valid())
             {
                 hvg(shortcut);
-                useShortcut = map->planarLength(shortcut) < map->planarLength(taut);
+                useShortcut = hvg::isNotLonger(map->cellPath(shortcut), map->cellPath(taut));
             }
             if (!useShortcut)
                 lastStats_ = tautStats;
             PathGeometric &best = useShortcut ? shortcut : taut;
-            if (!(map->planarLength(best) < inputLength))
+            const hvg::Path bestCells = map->cellPath(best);
+            if (bestCells == input || !hvg::isNotLonger(bestCells, input))
                 return false;
             path = best;
             return true;

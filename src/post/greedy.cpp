@@ -4,6 +4,7 @@
 
 #include "hvg/domain/lattice_moves.h"
 #include "hvg/geometry/line_of_sight.h"
+#include "hvg/geometry/length.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
 
@@ -57,7 +58,7 @@ Path greedySmooth(const Grid& grid, const Path& path) {
     out.push_back(cur.back());
     cur.swap(out);
   }
-  if (!validatePath(grid, cur).valid() || pathLength(cur) > pathLength(input)) return input;
+  if (!validatePath(grid, cur).valid() || !isNotLonger(cur, input)) return input;
   return cur;
 }
 

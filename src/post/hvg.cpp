@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hvg/domain/lattice_moves.h"
+#include "hvg/geometry/length.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
 #include "hvg/util/thread_pool.h"
@@ -195,7 +196,7 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path) {
     out.back() = g;
     const double len = pathLength(out);
     r.stats.graphLength = len;
-    if (len <= r.inputLength) {
+    if (isNotLonger(out, path)) {
       if (validatePath(grid, out).valid()) {
         r.path = std::move(out);
         r.length = len;

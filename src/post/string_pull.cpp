@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hvg/geometry/length.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/post/greedy.h"
 #include "hvg/util/error.h"
@@ -289,7 +290,7 @@ Path stringPull(const Grid& grid, const Path& path) {
   Path out;
   out.reserve(pulled.points.size());
   for (const Vertex& v : pulled.points) out.push_back(toPoint(v));
-  if (!validatePath(grid, out).valid() || pathLength(out) > pathLength(input)) return input;
+  if (!validatePath(grid, out).valid() || !isNotLonger(out, input)) return input;
   return out;
 }
 

@@ -292,6 +292,20 @@ TEST(Hvg, StraightLineAndAroundABlock) {
   EXPECT_NEAR(r2.length, globalOptimum(g, {0, 2}, {6, 3}), 1e-9);
 }
 
+TEST(Hvg, TautInputWithRoundingIsNotAFallback) {
+  // A diagonal run of k unit steps sums to k sqrt2 with other rounding than the one segment the
+  // graph finds; the lengths are compared exactly, so the segment is returned, never the input.
+  const Grid g = gridFromRows(std::vector<std::string>(64, std::string(64, '.')));
+  HvgEngine e(opts(1));
+  for (int k = 2; k <= 64; ++k) {
+    Path run;
+    for (int i = 0; i <= k; ++i) run.push_back({static_cast<double>(i), static_cast<double>(i)});
+    const HvgResult r = e.run(g, run);
+    EXPECT_FALSE(r.stats.returnedInput) << k;
+    EXPECT_EQ(r.path, (Path{run.front(), run.back()})) << k;
+  }
+}
+
 TEST(Hvg, PinchIsNeverSqueezedThrough) {
   // Cells (2,2) and (3,3) blocked: (3,3) is a pinch. A path around it must not cut through.
   const Grid g = gridFromRows({"......", "......", "..@...", "...@..", "......", "......"});
