@@ -21,7 +21,7 @@ struct HvgOptions {
   bool validateInput = true;  ///< check the input with validatePath; throw hvg::Error if invalid
   bool recordGraph = false;   ///< fill HvgResult::graph (for drawing and debugging)
   /// Inputs with fewer scan origins (or graph vertices) than this run on the calling thread.
-  size_t parallelThreshold = 2048;
+  size_t parallelThreshold = 1024;
 };
 
 struct HvgStats {

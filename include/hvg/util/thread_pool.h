@@ -1,7 +1,10 @@
 // A fixed pool of worker threads with a blocking parallel-for. The threads are created once, in
-// the constructor, and reused by every call; the calling thread takes part in the work.
+// the constructor, and reused by every call; the calling thread takes part in the work. Idle
+// workers spin briefly before they sleep, so jobs that come microseconds apart (one per A*
+// expansion) do not each pay for a wake-up.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -53,9 +56,9 @@ class ThreadPool {
   std::condition_variable wake_;
   std::condition_variable done_;
   Job job_;
-  unsigned long long generation_ = 0;  // bumped for every job
-  size_t nextChunk_ = 0;               // guarded by mutex_
-  unsigned busyWorkers_ = 0;           // workers inside work() for the current job
+  std::atomic<unsigned long long> generation_{0};  // bumped (under mutex_) for every job
+  size_t nextChunk_ = 0;                           // guarded by mutex_
+  std::atomic<unsigned> busyWorkers_{0};           // workers inside work(); changed under mutex_
   size_t failedChunk_ = 0;
   std::exception_ptr error_;
   bool stop_ = false;
