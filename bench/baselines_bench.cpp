@@ -3,6 +3,10 @@
 // ANYA and A* + HVG, on the street 512 maps and random512-{10,20,30,40}-*.
 //
 // Usage: baselines_bench [queries per map (default 24)] [maps folder]
+//        baselines_bench --random SIZE DENSITY_PERCENT QUERIES   (one generated map, as in the
+//        paper's 6000 x 6000 runs: randomMap(SIZE, SIZE, DENSITY/100, seed 0); each query joins a
+//        free lattice point in the leftmost eighth to one in the rightmost eighth, drawn with a
+//        fixed seed, unreachable pairs skipped)
 // Queries: per map, that many spread evenly over its scenario (index (n - 1) * k / (q - 1), so the
 // longest, last query is included); start and goal are the cells' top-left lattice vertices.
 // Post-processing times include the A* search that feeds them. HVG runs with one thread. Times are
@@ -13,9 +17,11 @@
 #include <ctime>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "hvg/domain/random_map.h"
 #include "hvg/io/movingai.h"
 #include "hvg/post/greedy.h"
 #include "hvg/post/hvg.h"
@@ -75,9 +81,76 @@ void print(const std::string& group, const Tally& t) {
                 t.shorterThanAnya[m] ? "  (SHORTER THAN ANYA on some queries!)" : "");
 }
 
+// The seven methods on one grid, with their memory reused across queries.
+struct Methods {
+  Methods(const Grid& g, HvgEngine& e) : grid(g), astar(g), theta(g), lazy(g), anya(g), engine(e) {}
+  const Grid& grid;
+  AStar astar;
+  ThetaStar theta;
+  LazyThetaStar lazy;
+  Anya anya;
+  HvgEngine& engine;
+};
+
+// Runs every method on s -> g and adds it to t; false if A* finds no path.
+bool runQuery(Methods& m, const Vertex& s, const Vertex& g, Tally& t) {
+  double len[kMethods] = {};
+  double sec[kMethods] = {};
+  SearchResult a;
+  sec[0] = timed([&] { a = m.astar.search(s, g); });
+  if (!a.found) return false;
+  len[0] = a.length;
+  const Path in = toPath(a.path);
+  sec[1] = sec[0] + timed([&] { len[1] = pathLength(greedySmooth(m.grid, in)); });
+  sec[2] = sec[0] + timed([&] { len[2] = pathLength(stringPull(m.grid, in)); });
+  sec[3] = timed([&] { len[3] = m.theta.search(s, g).length; });
+  sec[4] = timed([&] { len[4] = m.lazy.search(s, g).length; });
+  sec[5] = timed([&] { len[5] = m.anya.search(s, g).length; });
+  sec[6] = sec[0] + timed([&] { len[6] = m.engine.run(m.grid, a.path).length; });
+  ++t.queries;
+  for (int k = 0; k < kMethods; ++k) {
+    t.seconds[k] += sec[k];
+    if (len[5] > 0) t.excess[k] += len[k] / len[5] - 1.0;
+    if (len[k] <= len[5] + 1e-9) ++t.optimal[k];
+    if (len[k] < len[5] - 1e-9) ++t.shorterThanAnya[k];
+  }
+  return true;
+}
+
+// One generated map, far-apart queries (see the usage above).
+int runRandom(int size, int density, size_t queries, HvgEngine& engine) {
+  const Grid grid = randomMap(size, size, density / 100.0, 0);
+  Methods m(grid, engine);
+  Tally t;
+  std::mt19937_64 rng(20211);
+  const int strip = std::max(1, size / 8);
+  size_t tries = 0;
+  while (t.queries < queries && tries++ < 64 * queries) {
+    const Vertex s{static_cast<int32_t>(rng() % strip), static_cast<int32_t>(rng() % (size + 1))};
+    const Vertex g{static_cast<int32_t>(size - rng() % strip),
+                   static_cast<int32_t>(rng() % (size + 1))};
+    if (!grid.inFreeClosure(toPoint(s)) || !grid.inFreeClosure(toPoint(g))) continue;
+    if (runQuery(m, s, g, t)) std::fprintf(stderr, "query %zu of %zu done\n", t.queries, queries);
+  }
+  print(randomMapName(size, density, 0), t);
+  return t.queries == queries ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--random") {
+    if (argc != 5) {
+      std::fprintf(stderr, "usage: baselines_bench --random SIZE DENSITY_PERCENT QUERIES\n");
+      return 2;
+    }
+    HvgOptions options;
+    options.threads = 1;
+    HvgEngine engine(options);
+    std::printf("baselines_bench: random map, 1 HVG thread\n");
+    return runRandom(std::atoi(argv[2]), std::atoi(argv[3]),
+                     static_cast<size_t>(std::atoi(argv[4])), engine);
+  }
   const size_t perMap = argc > 1 ? static_cast<size_t>(std::max(2, std::atoi(argv[1]))) : 24;
   const fs::path root = argc > 2 ? fs::path(argv[2]) : fs::path(HVG_SHARED_MAPS_DIR);
   std::vector<std::pair<std::string, fs::path>> maps;  // (group, file)
@@ -110,35 +183,12 @@ int main(int argc, char** argv) {
   for (const auto& [group, file] : maps) {
     const Grid grid = readMovingAiMap(file.string());
     const std::vector<ScenarioQuery> scen = readScenario(file.string() + ".scen");
-    AStar astar(grid);
-    ThetaStar theta(grid);
-    LazyThetaStar lazy(grid);
-    Anya anya(grid);
+    Methods m(grid, engine);
     Tally& t = groups[group];
     const size_t n = scen.size();
     for (size_t k = 0; k < std::min(perMap, n); ++k) {
       const ScenarioQuery& q = scen[n <= perMap ? k : (n - 1) * k / (perMap - 1)];
-      const Vertex s{q.startX, q.startY}, g{q.goalX, q.goalY};
-      double len[kMethods] = {};
-      double sec[kMethods] = {};
-      SearchResult a;
-      sec[0] = timed([&] { a = astar.search(s, g); });
-      if (!a.found) continue;
-      len[0] = a.length;
-      const Path in = toPath(a.path);
-      sec[1] = sec[0] + timed([&] { len[1] = pathLength(greedySmooth(grid, in)); });
-      sec[2] = sec[0] + timed([&] { len[2] = pathLength(stringPull(grid, in)); });
-      sec[3] = timed([&] { len[3] = theta.search(s, g).length; });
-      sec[4] = timed([&] { len[4] = lazy.search(s, g).length; });
-      sec[5] = timed([&] { len[5] = anya.search(s, g).length; });
-      sec[6] = sec[0] + timed([&] { len[6] = engine.run(grid, a.path).length; });
-      ++t.queries;
-      for (int m = 0; m < kMethods; ++m) {
-        t.seconds[m] += sec[m];
-        if (len[5] > 0) t.excess[m] += len[m] / len[5] - 1.0;
-        if (len[m] <= len[5] + 1e-9) ++t.optimal[m];
-        if (len[m] < len[5] - 1e-9) ++t.shorterThanAnya[m];
-      }
+      runQuery(m, {q.startX, q.startY}, {q.goalX, q.goalY}, t);
     }
     std::fprintf(stderr, "%s done\n", file.filename().string().c_str());
   }
