@@ -1,6 +1,6 @@
 // The paper's competitors under the same rules, in one run: mean time per query and mean excess
 // length over ANYA (the optimum) of A*, A* + greedy, A* + string pulling, Theta*, Lazy Theta*,
-// ANYA and A* + HVG, on the street 512 maps and random512-{10,20,30,40}-*.
+// ANYA, A* + HVG and JPS + HVG, on the street 512 maps and random512-{10,20,30,40}-*.
 //
 // Usage: baselines_bench [queries per map (default 24)] [maps folder]
 //        baselines_bench --random SIZE DENSITY_PERCENT QUERIES   (one generated map, as in the
@@ -28,6 +28,7 @@
 #include "hvg/post/string_pull.h"
 #include "hvg/search/anya.h"
 #include "hvg/search/astar.h"
+#include "hvg/search/jps.h"
 #include "hvg/search/theta_star.h"
 
 namespace fs = std::filesystem;
@@ -35,9 +36,9 @@ using namespace hvg;
 
 namespace {
 
-constexpr int kMethods = 7;
+constexpr int kMethods = 8;
 const char* kNames[kMethods] = {"A*",         "A*+greedy", "A*+stringpull", "Theta*",
-                                "LazyTheta*", "ANYA",      "A*+HVG"};
+                                "LazyTheta*", "ANYA",      "A*+HVG",        "JPS+HVG"};
 
 struct Tally {
   size_t queries = 0;
@@ -81,11 +82,13 @@ void print(const std::string& group, const Tally& t) {
                 t.shorterThanAnya[m] ? "  (SHORTER THAN ANYA on some queries!)" : "");
 }
 
-// The seven methods on one grid, with their memory reused across queries.
+// The methods on one grid, with their memory reused across queries.
 struct Methods {
-  Methods(const Grid& g, HvgEngine& e) : grid(g), astar(g), theta(g), lazy(g), anya(g), engine(e) {}
+  Methods(const Grid& g, HvgEngine& e)
+      : grid(g), astar(g), jps(g), theta(g), lazy(g), anya(g), engine(e) {}
   const Grid& grid;
   AStar astar;
+  JumpPointSearch jps;
   ThetaStar theta;
   LazyThetaStar lazy;
   Anya anya;
@@ -107,6 +110,7 @@ bool runQuery(Methods& m, const Vertex& s, const Vertex& g, Tally& t) {
   sec[4] = timed([&] { len[4] = m.lazy.search(s, g).length; });
   sec[5] = timed([&] { len[5] = m.anya.search(s, g).length; });
   sec[6] = sec[0] + timed([&] { len[6] = m.engine.run(m.grid, a.path).length; });
+  sec[7] = timed([&] { len[7] = m.engine.run(m.grid, m.jps.search(s, g).path).length; });
   ++t.queries;
   for (int k = 0; k < kMethods; ++k) {
     t.seconds[k] += sec[k];
