@@ -85,7 +85,6 @@ void checkEndpoint(const Grid& grid, const Vertex& v, const char* which, const c
 }  // namespace search_detail
 
 using search_detail::arrivalWedge;
-using search_detail::isPinchMask;
 using search_detail::turnAllowed;
 
 AStar::AStar(const Grid& grid, double weight) : grid_(grid), weight_(weight), tables_(grid) {

@@ -11,7 +11,6 @@ namespace {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
 
-using search_detail::isPinchMask;
 using search_detail::turnAllowed;
 
 // The cell a diagonal direction points into, as a VertexCell bit.

@@ -15,6 +15,11 @@ namespace hvg {
 /// Bits of Grid::vertexMask: which of the four cells around a lattice vertex are blocked.
 enum VertexCell : uint8_t { kCellSW = 1, kCellSE = 2, kCellNW = 4, kCellNE = 8 };
 
+/// A vertex mask with exactly one blocked cell (a convex corner).
+inline bool isConvexCornerMask(uint8_t m) { return m != 0 && (m & (m - 1)) == 0; }
+/// A vertex mask with exactly two blocked cells touching diagonally (a pinch).
+inline bool isPinchMask(uint8_t m) { return m == (kCellSW | kCellNE) || m == (kCellSE | kCellNW); }
+
 class Grid {
  public:
   Grid() = default;
@@ -46,15 +51,9 @@ class Grid {
                                 (blocked(x - 1, y) ? kCellNW : 0) | (blocked(x, y) ? kCellNE : 0));
   }
   /// A lattice vertex with exactly one blocked cell among its four.
-  bool isConvexCorner(int x, int y) const {
-    const uint8_t m = vertexMask(x, y);
-    return m != 0 && (m & (m - 1)) == 0;
-  }
+  bool isConvexCorner(int x, int y) const { return isConvexCornerMask(vertexMask(x, y)); }
   /// A lattice vertex where exactly two blocked cells touch diagonally.
-  bool isPinch(int x, int y) const {
-    const uint8_t m = vertexMask(x, y);
-    return m == (kCellSW | kCellNE) || m == (kCellSE | kCellNW);
-  }
+  bool isPinch(int x, int y) const { return isPinchMask(vertexMask(x, y)); }
   /// The point lies in the closure of at least one free cell.
   bool inFreeClosure(const Point& p) const;
   /// A lattice vertex inside the map's closure [0, W] x [0, H].

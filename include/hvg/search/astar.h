@@ -56,9 +56,6 @@ struct LatticeTables {
   }
 };
 
-/// True if mask is a pinch (two blocked cells touching diagonally).
-inline bool isPinchMask(uint8_t m) { return m == (kCellSW | kCellNE) || m == (kCellSE | kCellNW); }
-
 /// canTurn from a vertex mask: arriving by direction `arrived`, leaving by `leave`.
 bool turnAllowed(uint8_t mask, int arrived, int leave);
 
