@@ -110,6 +110,23 @@ void checkWeight(double w) {
     throw UsageError("--weight: expected a finite number >= 1, got " + exact(w));
 }
 
+void addMethodOptions(CLI::App* sub, MethodArgs* args) {
+  sub->add_option("--planner", args->planner,
+                  "Grid search: " + join(plannerNames()) + " (default astar)");
+  sub->add_option("--post", args->post, "Post-processor: " + join(postNames()) + " (default hvg)");
+  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)")
+      ->check(CLI::Range(0u, 1024u));
+  sub->add_option("--weight", args->weight, "Weight of wastar (default 3)")
+      ->check(CLI::Range(1.0, 1e9));
+}
+
+void checkMethod(const MethodArgs& m) {
+  checkPlannerName(m.planner);
+  checkPostName(m.post);
+  checkCombination(m.planner, m.post);
+  checkWeight(m.weight);
+}
+
 std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight) {
   checkPlannerName(name);
 #ifdef HVG_CLI_HAVE_PLANNERS

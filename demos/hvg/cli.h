@@ -48,6 +48,18 @@ void checkCombination(const std::string& planner, const std::string& post);
 /// Throws UsageError unless w is a finite weight >= 1 (--weight).
 void checkWeight(double w);
 /// The search named name (checked with checkPlannerName).
+/// The method options that plan and scen share.
+struct MethodArgs {
+  std::string planner = "astar";
+  std::string post = "hvg";
+  unsigned threads = 0;
+  double weight = 3.0;
+};
+/// Adds --planner, --post, --threads and --weight to a sub-command.
+void addMethodOptions(CLI::App* sub, MethodArgs* args);
+/// checkPlannerName, checkPostName, checkCombination and checkWeight on the options.
+void checkMethod(const MethodArgs& m);
+
 std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight);
 
 /// The result of one post-processing call.

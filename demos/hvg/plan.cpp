@@ -10,14 +10,10 @@ namespace hvg::cli {
 
 namespace {
 
-struct PlanArgs {
+struct PlanArgs : MethodArgs {
   std::string map;
   std::string start;
   std::string goal;
-  std::string planner = "astar";
-  std::string post = "hvg";
-  unsigned threads = 0;
-  double weight = 3.0;
   std::string svg;
   std::string png;
   bool json = false;
@@ -26,10 +22,7 @@ struct PlanArgs {
 };
 
 int runPlan(const PlanArgs& a) {
-  checkPlannerName(a.planner);
-  checkPostName(a.post);
-  checkCombination(a.planner, a.post);
-  checkWeight(a.weight);
+  checkMethod(a);
   const Vertex start = parseLatticePoint("--start", a.start);
   const Vertex goal = parseLatticePoint("--goal", a.goal);
   ImageOptions image;
@@ -75,13 +68,7 @@ void addPlanCommand(CLI::App& app, Action* action) {
   sub->add_option("--start", args->start, "Start lattice point X,Y (cell corners, 0..W, 0..H)")
       ->required();
   sub->add_option("--goal", args->goal, "Goal lattice point X,Y")->required();
-  sub->add_option("--planner", args->planner,
-                  "Grid search: " + join(plannerNames()) + " (default astar)");
-  sub->add_option("--post", args->post, "Post-processor: " + join(postNames()) + " (default hvg)");
-  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)")
-      ->check(CLI::Range(0u, 1024u));
-  sub->add_option("--weight", args->weight, "Weight of wastar (default 3)")
-      ->check(CLI::Range(1.0, 1e9));
+  addMethodOptions(sub, args.get());
   sub->add_option("--svg", args->svg, "Write a picture as SVG");
   sub->add_option("--png", args->png, "Write a picture as PNG");
   sub->add_flag("--json", args->json, "Print the report and both paths as JSON");

@@ -17,13 +17,9 @@ namespace hvg::cli {
 
 namespace {
 
-struct ScenArgs {
+struct ScenArgs : MethodArgs {
   std::string map;
   std::string scen;
-  std::string planner = "astar";
-  std::string post = "hvg";
-  unsigned threads = 0;
-  double weight = 3.0;
   long long limit = 0;
   std::string csv;
   std::string paths;
@@ -59,10 +55,7 @@ std::ofstream openOutput(const std::string& file) {
 }
 
 int runScen(const ScenArgs& a) {
-  checkPlannerName(a.planner);
-  checkPostName(a.post);
-  checkCombination(a.planner, a.post);
-  checkWeight(a.weight);
+  checkMethod(a);
   const Grid grid = readMap(a.map);
   std::vector<ScenarioQuery> queries = readScenario(a.scen);
   checkScenario(queries, grid, a.scen);
@@ -176,13 +169,7 @@ void addScenCommand(CLI::App& app, Action* action) {
       "each scenario cell, the lattice vertex (x, y)).");
   sub->add_option("--map", args->map, "MovingAI .map file")->required();
   sub->add_option("--scen", args->scen, "MovingAI .scen file for the map")->required();
-  sub->add_option("--planner", args->planner,
-                  "Grid search: " + join(plannerNames()) + " (default astar)");
-  sub->add_option("--post", args->post, "Post-processor: " + join(postNames()) + " (default hvg)");
-  sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)")
-      ->check(CLI::Range(0u, 1024u));
-  sub->add_option("--weight", args->weight, "Weight of wastar (default 3)")
-      ->check(CLI::Range(1.0, 1e9));
+  addMethodOptions(sub, args.get());
   sub->add_option("--limit", args->limit, "Only the first K queries (0 = all)")
       ->check(CLI::Range(0LL, 1000000000LL));
   sub->add_option("--csv", args->csv,
