@@ -135,29 +135,31 @@ namespace ompl
             const base::GridMapPtr map = getGridMap();
             if (!map || path.getStateCount() < 2)
                 return hvg(path);
-            const hvg::PathCheck check = hvg::validatePath(map->getGrid(), map->cellPath(path));
-            if (!check.valid())
-                return hvg(path);  // warns and leaves it
-
             // Lengths are compared exactly on the cell-frame polylines (hvg::isNotLonger).
             const hvg::Path input = map->cellPath(path);
+            if (!hvg::validatePath(map->getGrid(), input).valid())
+                return hvg(path);  // warns and leaves it
+
             PathGeometric taut(path);
             hvg(taut);
             const hvg::HvgStats tautStats = lastStats_;
+            const hvg::Path tautCells = map->cellPath(taut);
             PathGeometric shortcut(path);
             simplifyMax(shortcut);
+            hvg::Path shortcutCells = map->cellPath(shortcut);
             bool useShortcut = false;
-            if (hvg::validatePath(map->getGrid(), map->cellPath(shortcut)).valid())
+            if (hvg::validatePath(map->getGrid(), shortcutCells).valid())
             {
                 hvg(shortcut);
-                useShortcut = hvg::isNotLonger(map->cellPath(shortcut), map->cellPath(taut));
+                shortcutCells = map->cellPath(shortcut);
+                useShortcut = hvg::isNotLonger(shortcutCells, tautCells);
             }
             if (!useShortcut)
                 lastStats_ = tautStats;
-            PathGeometric &best = useShortcut ? shortcut : taut;
-            const hvg::Path bestCells = map->cellPath(best);
+            const hvg::Path &bestCells = useShortcut ? shortcutCells : tautCells;
             if (bestCells == input || !hvg::isNotLonger(bestCells, input))
                 return false;
+            PathGeometric &best = useShortcut ? shortcut : taut;
             path = best;
             return true;
         }
