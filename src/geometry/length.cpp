@@ -54,10 +54,8 @@ uint64_t squareFreePart(uint64_t m, uint64_t& root) {
 // Adds sign * |path| to `terms` as coefficients of sqrt(f).
 void addLattice(const Path& path, int64_t sign, std::map<uint64_t, int64_t>& terms) {
   for (size_t i = 1; i < path.size(); ++i) {
-    const auto dx =
-        static_cast<int64_t>(std::llabs(static_cast<int64_t>(path[i].x - path[i - 1].x)));
-    const auto dy =
-        static_cast<int64_t>(std::llabs(static_cast<int64_t>(path[i].y - path[i - 1].y)));
+    const int64_t dx = std::llabs(static_cast<int64_t>(path[i].x - path[i - 1].x));
+    const int64_t dy = std::llabs(static_cast<int64_t>(path[i].y - path[i - 1].y));
     if (dx == 0 && dy == 0) continue;
     const int64_t g = std::gcd(dx, dy);
     const auto px = static_cast<uint64_t>(dx / g);
