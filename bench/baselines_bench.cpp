@@ -17,10 +17,10 @@
 #include <ctime>
 #include <filesystem>
 #include <map>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "edge_pairs.h"
 #include "hvg/domain/random_map.h"
 #include "hvg/io/movingai.h"
 #include "hvg/post/greedy.h"
@@ -126,16 +126,11 @@ int runRandom(int size, int density, size_t queries, HvgEngine& engine) {
   const Grid grid = randomMap(size, size, density / 100.0, 0);
   Methods m(grid, engine);
   Tally t;
-  std::mt19937_64 rng(20211);
-  const int strip = std::max(1, size / 8);
-  size_t tries = 0;
-  while (t.queries < queries && tries++ < 64 * queries) {
-    const Vertex s{static_cast<int32_t>(rng() % strip), static_cast<int32_t>(rng() % (size + 1))};
-    const Vertex g{static_cast<int32_t>(size - rng() % strip),
-                   static_cast<int32_t>(rng() % (size + 1))};
-    if (!grid.inFreeClosure(toPoint(s)) || !grid.inFreeClosure(toPoint(g))) continue;
+  bench::EdgePairs pairs(grid);
+  Vertex s, g;
+  size_t draws = 0;
+  while (t.queries < queries && draws++ < 64 * queries && pairs.next(&s, &g))
     if (runQuery(m, s, g, t)) std::fprintf(stderr, "query %zu of %zu done\n", t.queries, queries);
-  }
   print(randomMapName(size, density, 0), t);
   return t.queries == queries ? 0 : 1;
 }

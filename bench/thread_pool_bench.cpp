@@ -8,10 +8,10 @@
 
 #include <map>
 #include <memory>
-#include <random>
 #include <utility>
 #include <vector>
 
+#include "edge_pairs.h"
 #include "hvg/domain/random_map.h"
 #include "hvg/post/hvg.h"
 #include "hvg/search/astar.h"
@@ -43,7 +43,7 @@ struct Instance {
   std::vector<hvg::Path> paths;
 };
 
-// Four A* paths between free points of the leftmost and the rightmost eighth (fixed seed).
+// Four A* paths between bench::EdgePairs.
 const Instance& instance(int size) {
   static std::map<int, std::unique_ptr<Instance>> cache;
   std::unique_ptr<Instance>& slot = cache[size];
@@ -51,14 +51,9 @@ const Instance& instance(int size) {
     slot = std::make_unique<Instance>();
     slot->grid = hvg::randomMap(size, size, 0.40, 0);
     hvg::AStar astar(slot->grid);
-    std::mt19937 rng(5);
-    const int strip = size / 8;
-    while (slot->paths.size() < 4) {
-      const hvg::Vertex s{static_cast<int32_t>(rng() % strip), static_cast<int32_t>(rng() % size)};
-      const hvg::Vertex g{static_cast<int32_t>(size - 1 - rng() % strip),
-                          static_cast<int32_t>(rng() % size)};
-      if (!slot->grid.inFreeClosure(hvg::toPoint(s)) || !slot->grid.inFreeClosure(hvg::toPoint(g)))
-        continue;
+    hvg::bench::EdgePairs pairs(slot->grid);
+    hvg::Vertex s, g;
+    while (slot->paths.size() < 4 && pairs.next(&s, &g)) {
       const hvg::SearchResult r = astar.search(s, g);
       if (r.found) slot->paths.push_back(hvg::toPath(r.path));
     }
