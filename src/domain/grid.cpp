@@ -59,6 +59,7 @@ void Grid::setBlocked(int x, int y, bool value) {
   uint64_t& cw = cols_[rx * colWords_ + (cy >> 6)];
   const uint64_t rbit = uint64_t{1} << (rx & 63);
   const uint64_t cbit = uint64_t{1} << (cy & 63);
+  if (((rw & rbit) != 0) == value) return;
   if (value) {
     rw |= rbit;
     cw |= cbit;
@@ -66,6 +67,16 @@ void Grid::setBlocked(int x, int y, bool value) {
     rw &= ~rbit;
     cw &= ~cbit;
   }
+  ++revision_;
+}
+
+void Grid::setBlockedRect(int x0, int y0, int x1, int y1, bool value) {
+  if (x0 > x1 || y0 > y1 || x0 < 0 || y0 < 0 || x1 >= width_ || y1 >= height_)
+    throw Error("rectangle [" + std::to_string(x0) + ", " + std::to_string(x1) + "] x [" +
+                std::to_string(y0) + ", " + std::to_string(y1) + "] is not inside the " +
+                std::to_string(width_) + " x " + std::to_string(height_) + " grid");
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) setBlocked(x, y, value);
 }
 
 size_t Grid::freeCount() const {

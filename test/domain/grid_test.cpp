@@ -201,5 +201,30 @@ TEST(Grid, ConstructionErrorsAndText) {
   EXPECT_EQ(gridFromRows({g.toString().substr(0, 3), "..."}).toString(), g.toString());
 }
 
+TEST(GridTest, EditsInPlaceKeepRowsAndColumnsConsistent) {
+  Grid g(70, 67);  // words of both layouts are crossed by the rectangle
+  EXPECT_EQ(g.revision(), 0U);
+  g.setBlockedRect(60, 1, 66, 65, true);
+  const uint64_t afterBlock = g.revision();
+  EXPECT_EQ(afterBlock, 7U * 65U);
+  for (int x = 0; x < 70; ++x) {
+    EXPECT_EQ(g.anyBlockedInColumn(x, 0, 66), x >= 60 && x <= 66) << x;
+    if (x >= 60 && x <= 66) {
+      EXPECT_EQ(g.firstBlockedInColumn(x, 0, 66), 1) << x;
+    }
+  }
+  EXPECT_EQ(g.firstBlockedInRow(64, 0, 69), 60);
+  g.setBlocked(61, 3, true);  // already blocked: no change, no new revision
+  EXPECT_EQ(g.revision(), afterBlock);
+  g.setBlockedRect(60, 1, 66, 65, false);  // a door opens: back to the empty map
+  EXPECT_EQ(g.freeCount(), 70U * 67U);
+  EXPECT_FALSE(g.anyBlockedInRow(64, 0, 69));
+  EXPECT_FALSE(g.anyBlockedInColumn(63, 0, 66));
+  EXPECT_GT(g.revision(), afterBlock);
+  EXPECT_THROW(g.setBlockedRect(0, 0, 70, 3, true), Error);
+  EXPECT_THROW(g.setBlockedRect(5, 0, 4, 3, true), Error);
+  EXPECT_EQ(g.freeCount(), 70U * 67U);  // a refused rectangle changes nothing
+}
+
 }  // namespace
 }  // namespace hvg

@@ -39,7 +39,17 @@ class Grid {
     return (rows_[static_cast<size_t>(y + 1) * rowWords_ + (i >> 6)] >> (i & 63)) & 1U;
   }
   bool free(int x, int y) const { return !blocked(x, y); }
+
+  /// Edits the map in place: blocks (value true) or frees cell (x, y), keeping the row-major and
+  /// column-major bits consistent, and bumps revision() if the cell changed. Throws hvg::Error
+  /// for a cell outside the map. Not safe while another thread reads the grid.
   void setBlocked(int x, int y, bool value);
+  /// setBlocked on every cell of the rectangle [x0, x1] x [y0, y1] (inclusive, x0 <= x1,
+  /// y0 <= y1, all inside the map; else hvg::Error and no change).
+  void setBlockedRect(int x0, int y0, int x1, int y1, bool value);
+  /// Counts the edits that changed a cell since construction. Objects that cache facts derived
+  /// from the grid (the searches' lattice tables) compare it to rebuild them.
+  uint64_t revision() const { return revision_; }
 
   /// Number of free cells.
   size_t freeCount() const;
@@ -88,6 +98,7 @@ class Grid {
   int height_ = 0;
   size_t rowWords_ = 0;
   size_t colWords_ = 0;
+  uint64_t revision_ = 0;
   std::vector<uint64_t> rows_;  // (H + 2) rows, border included
   std::vector<uint64_t> cols_;  // (W + 2) columns, border included
 };
