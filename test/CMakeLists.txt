@@ -30,3 +30,10 @@ endif()
 if(HVG_BUILD_DEMOS)
   hvg_add_tests(demos hvg::hvg hvg_test_support)
 endif()
+
+# Robot maps: the exact clearance check (test/support/clearance.h) needs CGAL.
+foreach(name inflate_test robot_map_test)
+  if(TARGET ${name})
+    target_link_libraries(${name} PRIVATE CGAL::CGAL)
+  endif()
+endforeach()

@@ -1,0 +1,196 @@
+// inflateGrid: equal to a brute-force exact reference (every free cell against every blocked cell
+// and the outside, squared gaps against R^2 in exact rationals) on random small grids; the disc
+// table and the exact R^2 comparison by hand; and clearance: every A*, JPS, Theta* and ANYA path on
+// an inflated grid, and its HVG tautening, keeps distance >= R from every obstacle of the original
+// map (exact segment-to-square distances, test/support/clearance.h).
+#include "hvg/domain/inflate.h"
+
+#include <gtest/gtest.h>
+
+#include <CGAL/Gmpq.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "hvg/geometry/path_validator.h"
+#include "hvg/post/hvg.h"
+#include "hvg/search/planners.h"
+#include "hvg/util/error.h"
+#include "support/clearance.h"
+#include "support/test_support.h"
+
+namespace {
+
+using Rational = CGAL::Gmpq;
+
+bool lessThanSquareReference(int64_t n, double r) {
+  const Rational rr(r);
+  return Rational(static_cast<long>(n)) < rr * rr;
+}
+
+// Brute force: cell C is blocked iff blocked in g or some obstacle's closure is closer than r.
+hvg::Grid inflateReference(const hvg::Grid& g, double r, hvg::InflateBorder border) {
+  const int w = g.width();
+  const int h = g.height();
+  std::vector<uint8_t> mask(static_cast<size_t>(w) * h, 0);
+  for (int cy = 0; cy < h; ++cy)
+    for (int cx = 0; cx < w; ++cx) {
+      bool blocked = g.blocked(cx, cy);
+      for (int by = 0; by < h && !blocked && r > 0; ++by)
+        for (int bx = 0; bx < w && !blocked; ++bx) {
+          if (!g.blocked(bx, by)) continue;
+          const int64_t gx = std::max(0, std::abs(cx - bx) - 1);
+          const int64_t gy = std::max(0, std::abs(cy - by) - 1);
+          blocked = lessThanSquareReference(gx * gx + gy * gy, r);
+        }
+      if (!blocked && r > 0 && border == hvg::InflateBorder::kOutsideIsObstacle) {
+        const int64_t gap = std::min({cx, cy, w - 1 - cx, h - 1 - cy});
+        blocked = lessThanSquareReference(gap * gap, r);
+      }
+      mask[static_cast<size_t>(cy) * w + cx] = blocked;
+    }
+  return hvg::Grid(w, h, mask);
+}
+
+// Radii that sit on or next to integer squared gaps, where a rounded R^2 would be wrong.
+std::vector<double> trickyRadii() {
+  std::vector<double> radii = {0.0, 1e-9, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.2};
+  for (const int n : {1, 2, 4, 5, 8, 9, 10, 13}) {
+    const double s = std::sqrt(static_cast<double>(n));
+    radii.push_back(s);
+    radii.push_back(std::nextafter(s, 0.0));
+    radii.push_back(std::nextafter(s, 10.0));
+  }
+  return radii;
+}
+
+TEST(LessThanSquare, MatchesExactRationalsNextToSquareRoots) {
+  std::mt19937_64 rng(7);
+  int checked = 0;
+  for (int64_t n = 0; n <= 2000; ++n) {
+    const double s = std::sqrt(static_cast<double>(n));
+    for (double r : {s, std::nextafter(s, 0.0), std::nextafter(s, 1e9), s + 0.25}) {
+      for (int64_t m : {n - 1, n, n + 1}) {
+        ASSERT_EQ(hvg::lessThanSquare(m, r), lessThanSquareReference(m, r))
+            << "n " << m << " r " << r;
+        ++checked;
+      }
+    }
+  }
+  std::uniform_real_distribution<double> u(0.0, 3000.0);
+  for (int i = 0; i < 20000; ++i) {
+    const double r = u(rng);
+    const auto n = static_cast<int64_t>(std::floor(r * r)) + static_cast<int64_t>(i % 3) - 1;
+    ASSERT_EQ(hvg::lessThanSquare(n, r), lessThanSquareReference(n, r)) << n << " " << r;
+  }
+  EXPECT_GT(checked, 20000);
+}
+
+TEST(InflationHalfWidths, SmallDiscsByHand) {
+  // R = 1: rows 0 and 1 reach |dx| = 1 (gaps 0); row 2 has gap 1, not < 1.
+  EXPECT_EQ(hvg::inflationHalfWidths(1.0), (std::vector<int>{1, 1}));
+  // R = 1.5: gap (1, 1) has squared distance 2 < 2.25, gap (2, 0) has 4.
+  EXPECT_EQ(hvg::inflationHalfWidths(1.5), (std::vector<int>{2, 2, 2}));
+  // R = sqrt(2) rounds below 1.41421356...; its exact square is just over 2 or just under it.
+  const double r = std::sqrt(2.0);
+  const bool over = lessThanSquareReference(2, r);
+  EXPECT_EQ(hvg::inflationHalfWidths(r),
+            over ? std::vector<int>({2, 2, 2}) : std::vector<int>({2, 2, 1}));
+  EXPECT_TRUE(hvg::inflationHalfWidths(0.0).empty());
+  EXPECT_EQ(hvg::inflationHalfWidths(1e-12), (std::vector<int>{1, 1}));
+}
+
+TEST(InflateGrid, EqualsTheBruteForceReferenceOnRandomGrids) {
+  std::mt19937_64 rng(2026);
+  int grids = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const int w = 1 + static_cast<int>(rng() % 14);
+    const int h = 1 + static_cast<int>(rng() % 14);
+    const double density = std::vector<double>{0.02, 0.1, 0.25, 0.5}[trial % 4];
+    const hvg::Grid g = hvg::test::randomGrid(w, h, density, rng());
+    for (const double r : trickyRadii())
+      for (const auto border :
+           {hvg::InflateBorder::kOutsideIsObstacle, hvg::InflateBorder::kOutsideIgnored}) {
+        const hvg::Grid got = hvg::inflateGrid(g, r, border);
+        const hvg::Grid want = inflateReference(g, r, border);
+        ASSERT_EQ(got.toString(), want.toString())
+            << "radius " << r << " border " << static_cast<int>(border) << " on\n"
+            << g.toString();
+        ++grids;
+      }
+  }
+  EXPECT_EQ(grids, 120 * static_cast<int>(trickyRadii().size()) * 2);
+}
+
+TEST(InflateGrid, BorderRuleAndErrors) {
+  const hvg::Grid open(6, 5);
+  EXPECT_EQ(hvg::inflateGrid(open, 0.0).toString(), open.toString());
+  EXPECT_EQ(hvg::inflateGrid(open, 1.0, hvg::InflateBorder::kOutsideIgnored).freeCount(), 30u);
+  // The outside is an obstacle: a ring one cell wide for 0 < R <= 1, two for 1 < R <= 2.
+  EXPECT_EQ(hvg::inflateGrid(open, 1.0).freeCount(), 4u * 3u);
+  EXPECT_EQ(hvg::inflateGrid(open, 1.0000001).freeCount(), 2u * 1u);
+  EXPECT_EQ(hvg::inflateGrid(open, 3.0).freeCount(), 0u);
+  EXPECT_THROW(hvg::inflateGrid(open, -1.0), hvg::Error);
+  EXPECT_THROW(hvg::inflateGrid(open, std::nan("")), hvg::Error);
+  EXPECT_THROW(hvg::inflateGrid(open, INFINITY), hvg::Error);
+  // A huge radius is clamped by the map, not looped over.
+  const hvg::Grid one = hvg::gridFromRows({"....@...."});
+  EXPECT_EQ(hvg::inflateGrid(one, 1e12, hvg::InflateBorder::kOutsideIgnored).freeCount(), 0u);
+}
+
+// Every planner's path on the inflated grid, and HVG's tautening of it, stays >= R away from the
+// original obstacles (and the outside).
+TEST(InflateGrid, PlannerAndHvgPathsKeepTheirClearance) {
+  std::mt19937_64 rng(14);
+  hvg::HvgEngine engine;
+  int checked = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const hvg::Grid original = hvg::test::randomGrid(48, 40, trial % 2 ? 0.04 : 0.08, rng());
+    for (const double r : {0.5, 1.0, std::sqrt(2.0), 2.3}) {
+      const hvg::Grid inflated = hvg::inflateGrid(original, r);
+      if (inflated.freeCount() < 20) continue;
+      for (const char* name : {"astar", "jps", "theta", "anya"}) {
+        std::unique_ptr<hvg::GridSearch> search = hvg::makeSearch(name, inflated);
+        for (int q = 0; q < 3; ++q) {
+          const hvg::Vertex s = hvg::test::randomVertexTouchingFree(inflated, rng);
+          const hvg::Vertex t = hvg::test::randomVertexTouchingFree(inflated, rng);
+          const hvg::SearchResult found = search->search(s, t);
+          if (!found.found) continue;
+          const hvg::Path path = hvg::toPath(found.path);
+          ASSERT_TRUE(hvg::validatePath(inflated, path).valid());
+          const hvg::test::ClearanceCheck c = hvg::test::checkClearance(original, path, r);
+          EXPECT_TRUE(c.ok) << name << " radius " << r << ": " << c.why;
+          const hvg::HvgResult taut = engine.run(inflated, path);
+          const hvg::test::ClearanceCheck ct = hvg::test::checkClearance(original, taut.path, r);
+          EXPECT_TRUE(ct.ok) << name << " + hvg radius " << r << ": " << ct.why;
+          EXPECT_LE(taut.length, found.length + 1e-9);
+          checked += 2;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 300);
+}
+
+// The check itself can fail: a path on the original grid grazing an obstacle is caught.
+TEST(Clearance, CatchesPathsThatPassTooClose) {
+  const hvg::Grid g = hvg::gridFromRows({"......", "..@...", "......", "......"});
+  // Along the top edge of the block (y = 2): distance 0.
+  EXPECT_FALSE(hvg::test::checkClearance(g, {{0.5, 2.0}, {5.5, 2.0}}, 0.5, false).ok);
+  // One unit above it: distance exactly 1 is allowed for R = 1, not for R = 1 + 1e-12.
+  EXPECT_TRUE(hvg::test::checkClearance(g, {{0.0, 3.0}, {6.0, 3.0}}, 1.0, false).ok);
+  EXPECT_FALSE(hvg::test::checkClearance(g, {{0.0, 3.0}, {6.0, 3.0}}, 1.0 + 1e-12, false).ok);
+  // A diagonal past the corner (3, 2): its squared distance to the line x + y = 6 is 1/2, the
+  // foot (3.5, 2.5) inside the segment.
+  EXPECT_TRUE(
+      hvg::test::checkClearance(g, {{3.0, 3.0}, {5.0, 1.0}}, std::sqrt(0.5) - 1e-9, false).ok);
+  EXPECT_FALSE(
+      hvg::test::checkClearance(g, {{3.0, 3.0}, {5.0, 1.0}}, std::sqrt(0.5) + 1e-9, false).ok);
+  // The outside counts when asked: y = 3 is 1 from the top edge y = 4.
+  EXPECT_FALSE(hvg::test::checkClearance(g, {{0.0, 3.0}, {6.0, 3.0}}, 1.0, true).ok);
+  EXPECT_TRUE(hvg::test::checkClearance(g, {{2.0, 3.0}, {4.0, 3.0}}, 1.0, true).ok);
+}
+
+}  // namespace
