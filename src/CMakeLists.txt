@@ -12,4 +12,7 @@ target_include_directories(hvg SYSTEM PRIVATE ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_
 target_link_libraries(hvg PRIVATE ${MPFR_LIBRARIES} ${GMP_LIBRARIES})
 find_package(PNG REQUIRED)
 target_link_libraries(hvg PRIVATE PNG::PNG)
+# ROS map_server YAML files (src/io/ros_map.cpp).
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(hvg PRIVATE yaml-cpp)
 hvg_warnings(hvg)

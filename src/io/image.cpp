@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hvg/io/movingai.h"
+#include "hvg/io/ros_map.h"
 #include "hvg/util/error.h"
 
 namespace hvg {
@@ -41,13 +42,7 @@ std::string readFileBytes(const std::string& path) {
 /// 8-bit grey of an 8-bit RGB pixel (Rec. 601 luma, rounded; integers only).
 int luma(int r, int g, int b) { return (299 * r + 587 * g + 114 * b + 500) / 1000; }
 
-/// Decoded pixels as 8-bit grey and alpha, row 0 at the top.
-struct GreyImage {
-  int width = 0;
-  int height = 0;
-  std::vector<uint8_t> grey;
-  std::vector<uint8_t> alpha;  // empty: opaque
-};
+using GreyImage = ImagePixels;
 
 void checkSize(long long w, long long h, const std::string& name, int line, const char* format) {
   if (w <= 0 || h <= 0)
@@ -406,13 +401,15 @@ std::string describeStart(const std::string& b) {
   return s.empty() ? "the file is empty" : "it starts with bytes " + s;
 }
 
-bool endsWithMap(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
+bool endsWith(const std::string& path, const std::string& suffix) {
+  if (path.size() < suffix.size()) return false;
+  std::string ext = path.substr(path.size() - suffix.size());
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".map";
+  return ext == suffix;
 }
+
+bool endsWithMap(const std::string& path) { return endsWith(path, ".map"); }
 
 }  // namespace
 
@@ -420,18 +417,23 @@ Grid readImageMap(const std::string& path, const ImageOptions& options) {
   return decodeImageMap(readFileBytes(path), path, options);
 }
 
+ImagePixels decodeImagePixels(const std::string& bytes, const std::string& path) {
+  if (isPng(bytes)) return decodePng(bytes, path);
+  if (isPnm(bytes)) return decodePnm(bytes, path);
+  throw ParseError(path, 0,
+                   "not an image: expected a PNG, PGM or PPM (" + describeStart(bytes) + ")");
+}
+
+ImagePixels readImagePixels(const std::string& path) {
+  return decodeImagePixels(readFileBytes(path), path);
+}
+
 Grid decodeImageMap(const std::string& bytes, const std::string& path,
                     const ImageOptions& options) {
   if (options.threshold < 0 || options.threshold > 256)
     throw Error("image threshold " + std::to_string(options.threshold) + " must be in 0..256");
-  GreyImage image;
-  if (isPng(bytes))
-    image = decodePng(bytes, path);
-  else if (isPnm(bytes))
-    image = decodePnm(bytes, path);
-  else
-    throw ParseError(path, 0,
-                     "not an image: expected a PNG, PGM or PPM (" + describeStart(bytes) + ")");
+  const GreyImage image = decodeImagePixels(bytes, path);
+  const bool flip = options.rowOrder == ImageRowOrder::kBottomRowIsY0;
   Grid grid(image.width, image.height);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
@@ -439,13 +441,14 @@ Grid decodeImageMap(const std::string& bytes, const std::string& path,
           static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x);
       if (options.transparentIsFree && !image.alpha.empty() && image.alpha[i] < 128) continue;
       const bool dark = image.grey[i] < options.threshold;
-      if (dark == options.darkIsBlocked) grid.setBlocked(x, y, true);
+      if (dark == options.darkIsBlocked) grid.setBlocked(x, flip ? image.height - 1 - y : y, true);
     }
   return grid;
 }
 
 Grid readMap(const std::string& path, const ImageOptions& options) {
   if (endsWithMap(path)) return readMovingAiMap(path);
+  if (endsWith(path, ".yaml") || endsWith(path, ".yml")) return readRosMap(path);
   // A MovingAI map under another name is still recognised by its first line.
   {
     std::ifstream in(path, std::ios::binary);

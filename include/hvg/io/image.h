@@ -1,12 +1,23 @@
-// Grid maps from images: PNG (libpng), PGM and PPM (binary and ASCII). Pixel row 0 (the top of the
-// image) is y = 0, so a picture of the grid drawn with y down looks like the image.
+// Grid maps from images: PNG (libpng), PGM and PPM (binary and ASCII). By default pixel row 0 (the
+// top of the image) is y = 0, so a picture of the grid drawn with y down looks like the image;
+// ImageRowOrder::kBottomRowIsY0 gives the world-map reading (y up, as ROS map_server).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "hvg/domain/grid.h"
 
 namespace hvg {
+
+/// Which image row becomes grid row y = 0.
+enum class ImageRowOrder : uint8_t {
+  /// The top pixel row is y = 0 (the default: a y-down picture of the grid looks like the image).
+  kTopRowIsY0,
+  /// The bottom pixel row is y = 0 (y up: a world map looks like the image, as in ROS).
+  kBottomRowIsY0,
+};
 
 struct ImageOptions {
   /// Grey level (0..255, after converting colour to luma) that separates dark from light.
@@ -15,7 +26,22 @@ struct ImageOptions {
   bool darkIsBlocked = true;
   /// Pixels with alpha below 128 count as free (a transparent background).
   bool transparentIsFree = true;
+  /// Which pixel row is y = 0 (default: the top one).
+  ImageRowOrder rowOrder = ImageRowOrder::kTopRowIsY0;
 };
+
+/// Decoded pixels, row 0 at the top of the image: 8-bit grey (colour as Rec. 601 luma) and alpha.
+struct ImagePixels {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> grey;   ///< grey[y * width + x]
+  std::vector<uint8_t> alpha;  ///< empty: the image is opaque
+};
+
+/// The pixels of a PNG, PGM or PPM held in memory (errors as decodeImageMap).
+ImagePixels decodeImagePixels(const std::string& bytes, const std::string& sourceName);
+/// The pixels of an image file (errors as readImageMap).
+ImagePixels readImagePixels(const std::string& path);
 
 /// Reads a PNG, PGM or PPM (chosen by content, not extension). Throws hvg::ParseError naming the
 /// file (and the pixel or header field) when it cannot be decoded.
@@ -25,7 +51,8 @@ Grid readImageMap(const std::string& path, const ImageOptions& options = {});
 Grid decodeImageMap(const std::string& bytes, const std::string& sourceName,
                     const ImageOptions& options = {});
 
-/// Reads any map file: .map (MovingAI), otherwise an image.
+/// Reads any map file: .map (MovingAI), .yaml/.yml (ROS map_server, see hvg/io/ros_map.h: its
+/// own conventions, options ignored), otherwise an image.
 Grid readMap(const std::string& path, const ImageOptions& options = {});
 
 }  // namespace hvg
