@@ -5,6 +5,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -191,6 +192,63 @@ namespace ompl
                 const double f = total > 0.0 ? along[i] / total : static_cast<double>(i) / static_cast<double>(n - 1);
                 states[i]->as<SE2StateSpace::StateType>()->setYaw(std::remainder(yaw0 + f * turn, 2.0 * M_PI));
             }
+        }
+
+        // ---- Robot maps: ROS map files, maps that change, inflation for a disc robot.
+
+        GridMapPtr GridMap::fromRosMap(const std::string &yamlPath, const hvg::RosMapOptions &options)
+        {
+            hvg::RosMapInfo info;
+            hvg::Grid grid = hvg::readRosMap(yamlPath, options, &info);
+            return std::make_shared<GridMap>(std::move(grid), info.originX, info.originY, info.resolution);
+        }
+
+        GridMapPtr GridMap::fromImage(const std::string &path, hvg::ImageRowOrder rowOrder, double originX,
+                                      double originY, double resolution, hvg::ImageOptions options)
+        {
+            options.rowOrder = rowOrder;
+            return std::make_shared<GridMap>(hvg::readImageMap(path, options), originX, originY, resolution);
+        }
+
+        void GridMap::setBlocked(int x, int y, bool value)
+        {
+            grid_.setBlocked(x, y, value);
+        }
+
+        void GridMap::setBlockedRect(int x0, int y0, int x1, int y1, bool value)
+        {
+            grid_.setBlockedRect(x0, y0, x1, y1, value);
+        }
+
+        std::size_t GridMap::setBlockedWorldRect(double x0, double y0, double x1, double y1, bool value)
+        {
+            if (!(x0 <= x1 && y0 <= y1))
+                throw Exception("GridMap: setBlockedWorldRect needs x0 <= x1 and y0 <= y1 (finite)");
+            const hvg::Point lo = toCell(x0, y0);
+            const hvg::Point hi = toCell(x1, y1);
+            // The open square (i, i + 1) meets [lo, hi] iff floor(lo) <= i <= ceil(hi) - 1.
+            const auto clampCell = [](double c, int size)
+            { return static_cast<int>(std::max(-1.0, std::min(static_cast<double>(size), c))); };
+            const int cx0 = std::max(0, clampCell(std::floor(lo.x), grid_.width()));
+            const int cy0 = std::max(0, clampCell(std::floor(lo.y), grid_.height()));
+            const int cx1 = std::min(grid_.width() - 1, clampCell(std::ceil(hi.x) - 1.0, grid_.width()));
+            const int cy1 = std::min(grid_.height() - 1, clampCell(std::ceil(hi.y) - 1.0, grid_.height()));
+            if (cx0 > cx1 || cy0 > cy1)
+                return 0;
+            grid_.setBlockedRect(cx0, cy0, cx1, cy1, value);
+            return static_cast<std::size_t>(cx1 - cx0 + 1) * static_cast<std::size_t>(cy1 - cy0 + 1);
+        }
+
+        GridMapPtr GridMap::inflated(double radius, hvg::InflateBorder border) const
+        {
+            if (!std::isfinite(radius) || radius < 0.0)
+                throw Exception("GridMap: the inflation radius must be a finite number >= 0 of metres, got " +
+                                std::to_string(radius));
+            auto map = std::make_shared<GridMap>(hvg::inflateGrid(grid_, radius / resolution_, border), originX_,
+                                                 originY_, resolution_);
+            map->snapTolerance_ = snapTolerance_;
+            map->yawMode_ = yawMode_;
+            return map;
         }
     }  // namespace base
 }  // namespace ompl

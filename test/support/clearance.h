@@ -66,9 +66,21 @@ inline ClearanceCheck checkClearance(const Grid& original, const Path& path, dou
     const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y, b.y) - radius)) - 1);
     const int y1 = std::min(original.height() - 1,
                             static_cast<int>(std::floor(std::max(a.y, b.y) + radius)) + 1);
+    // A cheap lower bound skips the far cells: the distance to the square is at least the
+    // distance to its centre minus half its diagonal (doubles, with a wide margin).
+    const double vx = b.x - a.x;
+    const double vy = b.y - a.y;
+    const double vv = vx * vx + vy * vy;
+    const auto farFrom = [&](int x, int y) {
+      const double cx = x + 0.5 - a.x;
+      const double cy = y + 0.5 - a.y;
+      const double t = vv > 0 ? std::clamp((cx * vx + cy * vy) / vv, 0.0, 1.0) : 0.0;
+      const double d = std::hypot(cx - t * vx, cy - t * vy);
+      return d - 0.7072 > radius * (1 + 1e-9) + 1e-6;
+    };
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
-        if (!original.blocked(x, y)) continue;
+        if (!original.blocked(x, y) || farFrom(x, y)) continue;
         const K::Iso_rectangle_2 cell(K::Point_2(x, y), K::Point_2(x + 1, y + 1));
         FT d2;
         const K::Point_2 c[4] = {{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}};

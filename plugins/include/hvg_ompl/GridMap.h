@@ -7,10 +7,14 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/ClassForward.h>
 
+#include <string>
 #include <vector>
 
 #include "hvg/domain/grid.h"
+#include "hvg/domain/inflate.h"
 #include "hvg/geometry/point.h"
+#include "hvg/io/image.h"
+#include "hvg/io/ros_map.h"
 
 namespace ompl
 {
@@ -131,6 +135,51 @@ namespace ompl
             /** \brief Sets the yaw of the states of \e path (SE2 only; other spaces are left alone)
                 following getYawMode(); the first and last state are not changed. */
             void assignYaw(const StateSpace *space, geometric::PathGeometric &path) const;
+
+            // ---- Robot maps: ROS map files, maps that change, inflation for a disc robot
+            // (docs/ompl.md, "Robot maps").
+
+            /** \brief A map_server map: the YAML's image (relative to the YAML's folder), with the
+                image's lower-left pixel as cell (0, 0) at the YAML's origin (y up) and its
+                resolution. Throws hvg::ParseError (naming the file, line and key) for a bad file,
+                including an origin yaw other than 0. */
+            static GridMapPtr fromRosMap(const std::string &yamlPath, const hvg::RosMapOptions &options = {});
+
+            /** \brief An image map placed at (originX, originY) with \e resolution metres per cell.
+                \e rowOrder says which image row is y = 0, and has no default on purpose: a
+                world map (y up) wants hvg::ImageRowOrder::kBottomRowIsY0, as ROS; readImageMap()'s
+                default is the top row. options.rowOrder is ignored. */
+            static GridMapPtr fromImage(const std::string &path, hvg::ImageRowOrder rowOrder, double originX,
+                                        double originY, double resolution, hvg::ImageOptions options = {});
+
+            /** \brief Blocks (\e value true) or frees cell (x, y) in place (hvg::Grid::setBlocked).
+                Every class holding this map (validity checker, motion validator, simplifier,
+                GridHVG) sees the edit at its next call. Not safe while a planner is running. */
+            void setBlocked(int x, int y, bool value);
+
+            /** \brief setBlocked on the cells [x0, x1] x [y0, y1] (inclusive, all in the map; else
+                hvg::Error and no change). */
+            void setBlockedRect(int x0, int y0, int x1, int y1, bool value);
+
+            /** \brief Blocks or frees every cell whose open square meets the world rectangle
+                [x0, x1] x [y0, y1] (metres, through toCell(); clipped to the map). Returns the number of cells in
+                the clipped rectangle (0 if it misses the map). */
+            std::size_t setBlockedWorldRect(double x0, double y0, double x1, double y1, bool value);
+
+            /** \brief Counts the edits that changed a cell (hvg::Grid::revision()). */
+            std::uint64_t getRevision() const
+            {
+                return grid_.revision();
+            }
+
+            /** \brief A new map, same origin and resolution, inflated for a disc robot of radius
+                \e radius metres: hvg::inflateGrid with radius / resolution cells (the only rounding
+                is that division). Every point of a free cell's closure is then at distance
+                >= radius from every blocked cell of this map (and from the outside with
+                hvg::InflateBorder::kOutsideIsObstacle). Throws ompl::Exception unless radius is
+                finite and >= 0. */
+            GridMapPtr inflated(double radius,
+                                hvg::InflateBorder border = hvg::InflateBorder::kOutsideIsObstacle) const;
 
         private:
             double toWorldCoordinate(double c, double origin) const;
