@@ -7,6 +7,7 @@
 #include "hvg/io/image.h"
 #include "hvg/util/error.h"
 #include "query.h"
+#include "robot.h"
 
 namespace hvg::cli {
 
@@ -19,6 +20,7 @@ struct DemoArgs {
   std::string goal = "252,233";
   std::string out = ".";
   unsigned threads = 0;
+  RobotArgs robot;
 };
 
 int runDemo(const DemoArgs& a) {
@@ -27,9 +29,10 @@ int runDemo(const DemoArgs& a) {
   if (!std::filesystem::exists(a.map))
     throw Error(a.map + ": the demo map is missing (the bundled data folder is " HVG_DATA_DIR
                         "; give another with --map)");
-  const Grid grid = readMap(a.map);
-  checkQueryPoint(grid, start, "--start");
-  checkQueryPoint(grid, goal, "--goal");
+  const RobotMap robot = loadRobotMap(a.map, {}, a.robot);
+  const Grid& grid = robot.grid;
+  checkRobotQueryPoint(robot, start, "--start");
+  checkRobotQueryPoint(robot, goal, "--goal");
 
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
@@ -48,6 +51,7 @@ int runDemo(const DemoArgs& a) {
     return 0;
   }
   std::cout << describeQuery(grid, names, run);
+  std::cout << describeRobot(robot, run.finalPath, run.finalLength);
 
   // The same grid path through the other post-processors, for comparison.
   for (const std::string& other : postNames()) {
@@ -81,6 +85,7 @@ void addDemoCommand(CLI::App& app, Action* action) {
   sub->add_option("--goal", args->goal, "Goal lattice point X,Y (default 252,233)");
   sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)")
       ->check(CLI::Range(0u, 1024u));
+  addRobotOptions(sub, &args->robot, false);
   sub->callback([args, action] { *action = [args] { return runDemo(*args); }; });
 }
 

@@ -5,6 +5,7 @@
 #include "cli.h"
 #include "hvg/io/image.h"
 #include "query.h"
+#include "robot.h"
 
 namespace hvg::cli {
 
@@ -19,6 +20,7 @@ struct PlanArgs : MethodArgs {
   bool json = false;
   int threshold = 128;
   bool invert = false;
+  RobotArgs robot;
 };
 
 int runPlan(const PlanArgs& a) {
@@ -28,9 +30,10 @@ int runPlan(const PlanArgs& a) {
   ImageOptions image;
   image.threshold = a.threshold;
   image.darkIsBlocked = !a.invert;
-  const Grid grid = readMap(a.map, image);
-  checkQueryPoint(grid, start, "--start");
-  checkQueryPoint(grid, goal, "--goal");
+  const RobotMap robot = loadRobotMap(a.map, image, a.robot);
+  const Grid& grid = robot.grid;
+  checkRobotQueryPoint(robot, start, "--start");
+  checkRobotQueryPoint(robot, goal, "--goal");
 
   std::unique_ptr<GridSearch> search = makePlanner(a.planner, grid, a.weight);
   PostProcessor post(a.post, a.threads, !a.svg.empty() || !a.png.empty());
@@ -44,9 +47,11 @@ int runPlan(const PlanArgs& a) {
     nlohmann::ordered_json j = queryJson(grid, names, run);
     if (!a.svg.empty()) j["svg"] = a.svg;
     if (!a.png.empty()) j["png"] = a.png;
+    addRobotJson(robot, run.finalPath, run.finalLength, j);
     std::cout << j.dump() << "\n";
   } else {
     std::cout << describeQuery(grid, names, run);
+    std::cout << describeRobot(robot, run.finalPath, run.finalLength);
     if (!a.svg.empty()) std::cout << "svg      " << a.svg << "\n";
     if (!a.png.empty()) std::cout << "png      " << a.png << "\n";
   }
@@ -63,7 +68,8 @@ void addPlanCommand(CLI::App& app, Action* action) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* sub = app.add_subcommand(
       "plan", "Plan one query: search a grid path, post-process it, report lengths and times.");
-  sub->add_option("--map", args->map, "Map file: MovingAI .map, or a PNG/PGM/PPM image")
+  sub->add_option("--map", args->map,
+                  "Map file: MovingAI .map, ROS map_server map.yaml, or a PNG/PGM/PPM image")
       ->required();
   sub->add_option("--start", args->start, "Start lattice point X,Y (cell corners, 0..W, 0..H)")
       ->required();
@@ -77,6 +83,7 @@ void addPlanCommand(CLI::App& app, Action* action) {
       ->check(CLI::Range(0, 255));
   sub->add_flag("--invert", args->invert,
                 "Images: light pixels are obstacles instead of dark ones");
+  addRobotOptions(sub, &args->robot, true);
   sub->callback([args, action] { *action = [args] { return runPlan(*args); }; });
 }
 

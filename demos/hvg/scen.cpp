@@ -12,6 +12,7 @@
 #include "hvg/io/movingai.h"
 #include "hvg/util/error.h"
 #include "query.h"
+#include "robot.h"
 
 namespace hvg::cli {
 
@@ -23,6 +24,7 @@ struct ScenArgs : MethodArgs {
   long long limit = 0;
   std::string csv;
   std::string paths;
+  RobotArgs robot;
 };
 
 // A one-line progress bar on stderr, redrawn at most every 100 ms.
@@ -56,9 +58,10 @@ std::ofstream openOutput(const std::string& file) {
 
 int runScen(const ScenArgs& a) {
   checkMethod(a);
-  const Grid grid = readMap(a.map);
+  const RobotMap robot = loadRobotMap(a.map, {}, a.robot);
+  const Grid& grid = robot.grid;
   std::vector<ScenarioQuery> queries = readScenario(a.scen);
-  checkScenario(queries, grid, a.scen);
+  checkScenario(queries, robot.original, a.scen);
   const size_t limit = static_cast<size_t>(a.limit);
   const size_t total = limit > 0 && limit < queries.size() ? limit : queries.size();
 
@@ -80,6 +83,7 @@ int runScen(const ScenArgs& a) {
   size_t returnedInput = 0;
   size_t rejected = 0;
   size_t firstInvalid = 0;
+  size_t tooClose = 0;  // start or goal inside the robot's inflation
   std::string firstInvalidReason;
   double octileSum = 0.0;
   double gridSum = 0.0;
@@ -90,6 +94,16 @@ int runScen(const ScenArgs& a) {
     const ScenarioQuery& q = queries[i];
     const Vertex start{q.startX, q.startY};
     const Vertex goal{q.goalX, q.goalY};
+    if (robot.radiusCells > 0.0 &&
+        (!grid.inFreeClosure(toPoint(start)) || !grid.inFreeClosure(toPoint(goal)))) {
+      ++tooClose;
+      if (csv.is_open())
+        csv << i << ',' << q.startX << ',' << q.startY << ',' << q.goalX << ',' << q.goalY << ','
+            << exact(q.optimalLength) << ",,,0,,\n";
+      if (paths.is_open()) paths << "blocked\n";
+      progress.update(i + 1);
+      continue;
+    }
     const QueryRun run = runQuery(grid, *search, post, start, goal);
     searchMicros += run.searchMicros;
     if (run.search.found) {
@@ -133,7 +147,10 @@ int runScen(const ScenArgs& a) {
   std::cout << "scenario  " << a.scen << ": " << total << " of " << queries.size() << " queries on "
             << a.map << " (" << grid.width() << " x " << grid.height() << ")\n";
   std::cout << "methods   " << a.planner << " + " << a.post << "\n";
-  std::cout << "found     " << found << " of " << total << "\n";
+  if (robot.radiusCells > 0.0)
+    std::cout << "robot     disc of radius " << exact(robot.radiusCells) << " cells: " << tooClose
+              << " queries skipped (start or goal closer than the radius to an obstacle)\n";
+  std::cout << "found     " << found << " of " << total - tooClose << "\n";
   if (found > 0) {
     std::cout << "length    sums: octile optimum " << fixed(octileSum, 3) << ", grid path "
               << fixed(gridSum, 3) << ", final " << fixed(finalSum, 3) << " ("
@@ -176,7 +193,9 @@ void addScenCommand(CLI::App& app, Action* action) {
                   "Write one CSV row per query: index,sx,sy,gx,gy,octile,grid_length,"
                   "final_length,vertices,search_us,post_us");
   sub->add_option("--paths", args->paths,
-                  "Write one line per query: x1 y1 x2 y2 ... of the final path, or nopath");
+                  "Write one line per query: x1 y1 x2 y2 ... of the final path, nopath, or "
+                  "blocked (--radius: the start or goal is too close to an obstacle)");
+  addRobotOptions(sub, &args->robot, false);
   sub->callback([args, action] { *action = [args] { return runScen(*args); }; });
 }
 

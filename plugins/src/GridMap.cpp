@@ -244,8 +244,9 @@ namespace ompl
             if (!std::isfinite(radius) || radius < 0.0)
                 throw Exception("GridMap: the inflation radius must be a finite number >= 0 of metres, got " +
                                 std::to_string(radius));
-            auto map = std::make_shared<GridMap>(hvg::inflateGrid(grid_, radius / resolution_, border), originX_,
-                                                 originY_, resolution_);
+            auto map =
+                std::make_shared<GridMap>(hvg::inflateGrid(grid_, hvg::radiusInCells(radius, resolution_), border),
+                                          originX_, originY_, resolution_);
             map->snapTolerance_ = snapTolerance_;
             map->yawMode_ = yawMode_;
             return map;

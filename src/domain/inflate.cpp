@@ -45,6 +45,18 @@ std::vector<int> halfWidths(double radius, int limit) {
 
 }  // namespace
 
+double radiusInCells(double radius, double resolution) {
+  if (!std::isfinite(resolution) || !(resolution > 0.0))
+    throw Error("resolution must be a positive finite number of metres per cell, got " +
+                std::to_string(resolution));
+  if (!std::isfinite(radius) || radius < 0.0)
+    throw Error("inflation radius must be a finite number >= 0 (metres), got " +
+                std::to_string(radius));
+  const double cells = radius / resolution;
+  const double up = std::ceil(cells);
+  return up - cells <= 1e-9 ? up : cells;
+}
+
 std::vector<int> inflationHalfWidths(double radius) {
   checkRadius(radius);
   return halfWidths(radius, 1 << 22);

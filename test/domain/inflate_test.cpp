@@ -140,6 +140,18 @@ TEST(InflateGrid, BorderRuleAndErrors) {
   EXPECT_EQ(hvg::inflateGrid(one, 1e12, hvg::InflateBorder::kOutsideIgnored).freeCount(), 0u);
 }
 
+TEST(RadiusInCells, RoundsUpOnlyWhenJustBelowAnInteger) {
+  EXPECT_EQ(0.15 / 0.05, 2.9999999999999996);  // why the rounding exists
+  EXPECT_EQ(hvg::radiusInCells(0.15, 0.05), 3.0);
+  EXPECT_EQ(hvg::radiusInCells(0.1, 0.05), 2.0);
+  EXPECT_EQ(hvg::radiusInCells(0.07, 0.05), 0.07 / 0.05);
+  EXPECT_EQ(hvg::radiusInCells(1.0 + 1e-6, 1.0), 1.0 + 1e-6);  // above an integer: kept
+  EXPECT_EQ(hvg::radiusInCells(0.0, 0.05), 0.0);
+  EXPECT_THROW(hvg::radiusInCells(-1.0, 0.05), hvg::Error);
+  EXPECT_THROW(hvg::radiusInCells(1.0, 0.0), hvg::Error);
+  EXPECT_THROW(hvg::radiusInCells(1.0, std::nan("")), hvg::Error);
+}
+
 // Every planner's path on the inflated grid, and HVG's tautening of it, stays >= R away from the
 // original obstacles (and the outside).
 TEST(InflateGrid, PlannerAndHvgPathsKeepTheirClearance) {

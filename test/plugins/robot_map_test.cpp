@@ -3,7 +3,7 @@
 // GridHVG; and on inflated maps (metres) every RRTConnect, RRTConnect + hvg() and GridHVG path
 // keeps distance >= R from every obstacle of the original map, checked exactly
 // (test/support/clearance.h). HVG_ROBOT_STREET=N runs N queries per street map and radius (0.5, 1,
-// 2, 3 cells) on every shared street map and prints the violation counts.
+// 2, 3 cells) on every shared street map (256 and 512) and prints the violation counts.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -282,9 +282,10 @@ TEST_F(RobotMap, InflatedMapInMetresKeepsClearanceForEveryPlanner) {
     const ob::GridMapPtr inflated = original->inflated(radius);
     EXPECT_EQ(inflated->getOriginX(), 1.0);
     EXPECT_EQ(inflated->getResolution(), 0.05);
-    EXPECT_EQ(inflated->getGrid().toString(), hvg::inflateGrid(g, radius / 0.05).toString());
+    EXPECT_EQ(inflated->getGrid().toString(),
+              hvg::inflateGrid(g, hvg::radiusInCells(radius, 0.05)).toString());
     EXPECT_LT(inflated->getGrid().freeCount(), g.freeCount());
-    checkQueries(original, inflated, radius / 0.05, 6, 7, counts);
+    checkQueries(original, inflated, radius / 0.05, 6, 7, counts);  // unrounded R
   }
   EXPECT_EQ(counts.violations, 0) << counts.firstViolation;
   EXPECT_GE(counts.gridHvg, 8);
@@ -304,8 +305,9 @@ TEST_F(RobotMap, StreetMapsKeepClearance) {
   std::vector<std::string> maps;
   std::vector<double> radii;
   if (perRadius > 0) {
-    for (const auto& e : fs::directory_iterator(hvg::test::sharedMapsDir() + "/street/256"))
-      if (e.path().extension() == ".map") maps.push_back(e.path().string());
+    for (const char* size : {"/street/256", "/street/512"})
+      for (const auto& e : fs::directory_iterator(hvg::test::sharedMapsDir() + size))
+        if (e.path().extension() == ".map") maps.push_back(e.path().string());
     std::sort(maps.begin(), maps.end());
     radii = {0.5, 1.0, 2.0, 3.0};
   } else {

@@ -28,6 +28,11 @@ enum class InflateBorder : uint8_t {
 Grid inflateGrid(const Grid& grid, double radius,
                  InflateBorder border = InflateBorder::kOutsideIsObstacle);
 
+/// A radius in metres as cells: radius / resolution, rounded up to the next integer when it lies
+/// within 1e-9 cells below it (0.15 m at 0.05 m/cell is 3 cells, not 2.9999999999999996); rounding
+/// up only adds clearance. Throws hvg::Error unless both are finite, radius >= 0, resolution > 0.
+double radiusInCells(double radius, double resolution);
+
 /// The disc's offset table: entry k >= 0 is the largest |dx| with the cell (dx, k) (and (dx, -k))
 /// within radius of cell (0, 0) as above; the table ends at the last row that has one. Empty for
 /// radius 0. For tests and for callers that stamp their own masks.

@@ -173,8 +173,9 @@ namespace ompl
             }
 
             /** \brief A new map, same origin and resolution, inflated for a disc robot of radius
-                \e radius metres: hvg::inflateGrid with radius / resolution cells (the only rounding
-                is that division). Every point of a free cell's closure is then at distance
+                \e radius metres: hvg::inflateGrid with hvg::radiusInCells(radius, resolution) cells
+                (the division, rounded up to an integer within 1e-9 cells below it). Every point of a free cell's
+               closure is then at distance
                 >= radius from every blocked cell of this map (and from the outside with
                 hvg::InflateBorder::kOutsideIsObstacle). Throws ompl::Exception unless radius is
                 finite and >= 0. */
