@@ -32,7 +32,7 @@ if(HVG_BUILD_DEMOS)
 endif()
 
 # Robot maps: the exact clearance check (test/support/clearance.h) needs CGAL.
-foreach(name inflate_test robot_map_test)
+foreach(name inflate_test robot_map_test cli_robot_test)
   if(TARGET ${name})
     target_link_libraries(${name} PRIVATE CGAL::CGAL)
   endif()

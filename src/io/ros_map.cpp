@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -159,6 +160,12 @@ Parsed parse(const std::string& text, const std::string& name) {
   return out;
 }
 
+std::string shortest(double x) {
+  char buf[64];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return ec == std::errc() ? std::string(buf, ptr) : std::to_string(x);
+}
+
 std::string readText(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -195,7 +202,7 @@ Grid readRosMap(const std::string& yamlPath, const RosMapOptions& options, RosMa
   const RosMapInfo& m = parsed.info;
   if (m.originYaw != 0.0)
     throw ParseError(yamlPath, parsed.originLine,
-                     "origin yaw " + std::to_string(m.originYaw) +
+                     "origin yaw " + shortest(m.originYaw) +
                          " is not supported: hvg plans on axis-aligned grids; rotate the "
                          "image and set the yaw to 0");
   if (options.lethalThreshold < 1 || options.lethalThreshold > 255)
