@@ -21,6 +21,7 @@
 #include <iostream>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -328,6 +329,85 @@ TEST_F(RobotMap, StreetMapsKeepClearance) {
     EXPECT_EQ(counts.violations, 0) << counts.firstViolation;
     EXPECT_GT(counts.gridHvg, 0);
   }
+}
+
+// The example of docs/ompl.md, "Robot maps" (RobotMapDocs.ExampleIsQuotedVerbatim keeps the two
+// equal), with its checks around it.
+TEST_F(RobotMap, DocsExample) {
+  const std::string dataDir = HVG_DATA_DIR;
+  // [robot-maps-example]
+  // A map_server map: the image's lower-left pixel is cell (0, 0) at the YAML's origin, y up.
+  ob::GridMapPtr map = ob::GridMap::fromRosMap(dataDir + "/floorplan.yaml");
+
+  // A disc robot of radius 0.15 m plans on the inflated map (same origin and resolution).
+  ob::GridMapPtr body = map->inflated(0.15);
+  og::SimpleSetupPtr ss = og::makeGridSimpleSetup(body);
+  ss->setPlanner(std::make_shared<og::RRTConnect>(ss->getSpaceInformation()));
+  ob::ScopedState<> start(ss->getStateSpace()), goal(ss->getStateSpace());
+  start[0] = -4.7;  // metres
+  start[1] = 1.75;
+  goal[0] = 4.7;
+  goal[1] = -3.25;
+  ss->setStartAndGoalStates(start, goal);
+  if (ss->solve(2.0) == ob::PlannerStatus::EXACT_SOLUTION)
+    og::simplifySolutionWithHVG(*ss);  // >= 0.15 m from every wall of map
+  // [robot-maps-example-1]
+  ASSERT_TRUE(ss->haveExactSolutionPath());
+  const og::PathGeometric first = ss->getSolutionPath();
+  const hvg::test::ClearanceCheck c1 =
+      hvg::test::checkClearance(map->getGrid(), map->cellPath(first), 3.0);
+  EXPECT_TRUE(c1.ok) << c1.why;
+  EXPECT_EQ(body->getGrid().freeCount(), 18528u);  // as the CLI's docs example
+  // [robot-maps-example-2]
+
+  // The map changes: a pallet in front of a door (a world rectangle, metres). Edit the map,
+  // inflate it again and give the planner's SpaceInformation the new map; clear() the planner,
+  // whose tree was checked against the old one.
+  map->setBlockedWorldRect(-4.25, 0.45, -3.45, 1.05, true);
+  body = map->inflated(0.15);
+  ob::setGridValidity(ss->getSpaceInformation(), body);
+  ss->clear();
+  if (ss->solve(2.0) == ob::PlannerStatus::EXACT_SOLUTION) og::simplifySolutionWithHVG(*ss);
+  // [robot-maps-example-end]
+  ASSERT_TRUE(ss->haveExactSolutionPath());
+  EXPECT_EQ(body->getGrid().freeCount(), 18276u);  // as the CLI's --block 15,84,30,95
+  const og::PathGeometric second = ss->getSolutionPath();
+  const hvg::test::ClearanceCheck c2 =
+      hvg::test::checkClearance(map->getGrid(), map->cellPath(second), 3.0);
+  EXPECT_TRUE(c2.ok) << c2.why;
+  EXPECT_TRUE(hvg::validatePath(body->getGrid(), body->cellPath(second)).valid());
+  EXPECT_GT(map->planarLength(second), map->planarLength(first));
+  std::cout << "[ docs     ] " << map->planarLength(first) << " m, with the pallet "
+            << map->planarLength(second) << " m\n";
+}
+
+// The code of docs/ompl.md's "Robot maps" example is the block above, verbatim.
+TEST(RobotMapDocs, ExampleIsQuotedVerbatim) {
+  const auto read = [](const std::string& file) {
+    std::ifstream in(file);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string self = read(std::string(HVG_SOURCE_DIR) + "/test/plugins/robot_map_test.cpp");
+  const std::string doc = read(std::string(HVG_SOURCE_DIR) + "/docs/ompl.md");
+  // The test's code between the markers, without its two-space indent and the check lines.
+  std::string code;
+  bool on = false;
+  std::istringstream in(self);
+  for (std::string line; std::getline(in, line);) {
+    const std::string t = line.size() >= 2 ? line.substr(2) : line;
+    if (t.rfind("// [robot-maps-example", 0) == 0) {
+      on = t == "// [robot-maps-example]" || t == "// [robot-maps-example-2]";
+      continue;
+    }
+    if (on) code += t + "\n";
+  }
+  ASSERT_FALSE(code.empty());
+  const size_t marker = doc.find("<!-- robot-maps-example");
+  ASSERT_NE(marker, std::string::npos) << "docs/ompl.md lost its robot-maps-example block";
+  const size_t open = doc.find("```cpp\n", marker);
+  const size_t close = doc.find("```\n", open + 7);
+  ASSERT_NE(close, std::string::npos);
+  EXPECT_EQ(doc.substr(open + 7, close - open - 7), code);
 }
 
 }  // namespace

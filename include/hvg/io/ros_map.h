@@ -41,8 +41,8 @@ RosMapInfo parseRosMapYaml(const std::string& text, const std::string& sourceNam
 
 /// map_server's value of one pixel (ROS 1 image_loader): grey after negate is g, the occupancy
 /// probability p = (255 - g) / 255; p > occupiedThresh: 100, p < freeThresh: 0, otherwise -1
-/// (trinary, or a transparent pixel) or 1 + 98 (p - freeThresh) / (occupiedThresh - freeThresh)
-/// truncated (scale). Raw mode: g itself, 255 being -1.
+/// (trinary mode, or a transparent pixel) or 1 + 98 (p - freeThresh) / (occupiedThresh -
+/// freeThresh) truncated (scale mode). Raw mode: g itself, 255 being -1.
 int rosCellValue(int grey, bool transparent, const RosMapInfo& info);
 
 /// Reads a map_server YAML file and its image (the path relative to the YAML's folder unless
