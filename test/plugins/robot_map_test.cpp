@@ -179,8 +179,10 @@ TEST_F(RobotMap, EditsAreSeenByTheCheckersAndThePlanners) {
   og::PathGeometric stale = before;
   EXPECT_FALSE(stale.check());  // the motion validator sees the wall
 
-  // RRTConnect's trees were checked on the old map: clear() them (GridHVG needs no clear()).
+  // The planners' trees and the problem definitions' solutions were checked on the old map:
+  // clear() them (SimpleSetup::clear keeps the start and goal).
   rrt->clear();
+  grid->clear();
   ASSERT_EQ(rrt->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
   og::PathGeometric after = rrt->getSolutionPath();
   EXPECT_TRUE(after.check());
@@ -200,8 +202,8 @@ TEST_F(RobotMap, EditsAreSeenByTheCheckersAndThePlanners) {
     ASSERT_EQ(fresh->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_NEAR(map->planarLength(fresh->getSolutionPath()), around, 1e-9);
   }
-  // The GridHVG that planned before the edit must see it too (its search and HVG engine are
-  // reused across solves).
+  // The GridHVG that planned before the edit must see it too: its grid search and HVG engine are
+  // reused across solves (and clear()), so they must notice the grid's revision.
   ASSERT_EQ(grid->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
   const og::PathGeometric viaGrid = grid->getSolutionPath();
   EXPECT_TRUE(hvg::validatePath(map->getGrid(), map->cellPath(viaGrid)).valid())
@@ -211,6 +213,7 @@ TEST_F(RobotMap, EditsAreSeenByTheCheckersAndThePlanners) {
   // The door opens again (a world rectangle in metres: cells x = 10, y = 0..18).
   EXPECT_EQ(map->setBlockedWorldRect(15.1, 20.0, 15.4, 29.5, false), 19u);
   EXPECT_EQ(map->getGrid().freeCount(), 400u);
+  grid->clear();
   ASSERT_EQ(grid->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_NEAR(map->planarLength(grid->getSolutionPath()), 18 * 0.5, 1e-9)
       << "GridHVG planned on the map before the second edit";
