@@ -74,20 +74,29 @@ Grid inflateGrid(const Grid& grid, double radius, InflateBorder border) {
   std::vector<uint8_t> mask(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
   const auto row = [&](int y) { return mask.data() + static_cast<size_t>(y) * w; };
 
+  // Free cells padded by a blocked ring, so the 8 neighbours of any cell can be read unchecked.
+  const size_t pw = static_cast<size_t>(w) + 2;
+  std::vector<uint8_t> open(pw * (static_cast<size_t>(h) + 2), 0);
+  for (int y = 0; y < h; ++y) {
+    uint8_t* o = open.data() + (static_cast<size_t>(y) + 1) * pw + 1;
+    for (int x = 0; x < w; ++x) o[x] = grid.free(x, y) ? 1 : 0;
+  }
+
   // Only blocked cells with a free 8-neighbour can be the nearest obstacle of a free cell: the
   // neighbour of any other blocked cell towards the free cell is blocked and strictly closer.
   std::vector<int> sources;
   for (int y = 0; y < h; ++y) {
     sources.clear();
+    const uint8_t* up = open.data() + static_cast<size_t>(y) * pw + 1;
+    const uint8_t* mid = up + pw;
+    const uint8_t* down = mid + pw;
+    uint8_t* out = row(y);
     for (int x = 0; x < w; ++x) {
-      if (!grid.blocked(x, y)) continue;
-      row(y)[x] = 1;
-      bool edge = false;
-      for (int dy = -1; dy <= 1 && !edge; ++dy)
-        for (int dx = -1; dx <= 1 && !edge; ++dx)
-          edge = (dx != 0 || dy != 0) && x + dx >= 0 && y + dy >= 0 && x + dx < w && y + dy < h &&
-                 grid.free(x + dx, y + dy);
-      if (edge) sources.push_back(x);
+      if (mid[x]) continue;
+      out[x] = 1;
+      if (up[x - 1] | up[x] | up[x + 1] | mid[x - 1] | mid[x + 1] | down[x - 1] | down[x] |
+          down[x + 1])
+        sources.push_back(x);
     }
     if (sources.empty()) continue;
     // Stamp the disc, row by row, as merged runs of the sources' intervals.
@@ -96,14 +105,14 @@ Grid inflateGrid(const Grid& grid, double radius, InflateBorder border) {
       for (int side = 0; side < (k == 0 ? 1 : 2); ++side) {
         const int ty = side == 0 ? y - k : y + k;
         if (ty < 0 || ty >= h) continue;
-        uint8_t* out = row(ty);
+        uint8_t* dst = row(ty);
         size_t i = 0;
         while (i < sources.size()) {
           const int lo = std::max(0, sources[i] - a);
           int hi = std::min(w - 1, sources[i] + a);
           for (++i; i < sources.size() && sources[i] - a <= hi + 1; ++i)
             hi = std::min(w - 1, sources[i] + a);
-          std::memset(out + lo, 1, static_cast<size_t>(hi - lo + 1));
+          std::memset(dst + lo, 1, static_cast<size_t>(hi - lo + 1));
         }
       }
     }
