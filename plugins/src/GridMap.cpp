@@ -196,11 +196,14 @@ namespace ompl
 
         // ---- Robot maps: ROS map files, maps that change, inflation for a disc robot.
 
-        GridMapPtr GridMap::fromRosMap(const std::string &yamlPath, const hvg::RosMapOptions &options)
+        GridMapPtr GridMap::fromRosMap(const std::string &yamlPath, const hvg::RosMapOptions &options,
+                                       hvg::RosMapInfo *info)
         {
-            hvg::RosMapInfo info;
-            hvg::Grid grid = hvg::readRosMap(yamlPath, options, &info);
-            return std::make_shared<GridMap>(std::move(grid), info.originX, info.originY, info.resolution);
+            hvg::RosMapInfo read;
+            hvg::Grid grid = hvg::readRosMap(yamlPath, options, &read);
+            if (info != nullptr)
+                *info = read;
+            return std::make_shared<GridMap>(std::move(grid), read.originX, read.originY, read.resolution);
         }
 
         GridMapPtr GridMap::fromImage(const std::string &path, hvg::ImageRowOrder rowOrder, double originX,

@@ -95,7 +95,10 @@ bool validAt(const ob::SpaceInformationPtr& si, const ob::GridMapPtr& map, doubl
 TEST_F(RobotMap, RosMapPlacesKnownCellsAtKnownWorldPoints) {
   write("room.pgm", roomPgm());
   const std::string yaml = write("room.yaml", kRoomYaml);
-  const ob::GridMapPtr map = ob::GridMap::fromRosMap(yaml);
+  hvg::RosMapInfo info;
+  const ob::GridMapPtr map = ob::GridMap::fromRosMap(yaml, {}, &info);
+  EXPECT_EQ(info.image, "room.pgm");
+  EXPECT_EQ(info.freeThresh, 0.196);
   EXPECT_EQ(map->getOriginX(), -2.0);
   EXPECT_EQ(map->getOriginY(), 1.5);
   EXPECT_EQ(map->getResolution(), 0.05);

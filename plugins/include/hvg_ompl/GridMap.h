@@ -142,8 +142,9 @@ namespace ompl
             /** \brief A map_server map: the YAML's image (relative to the YAML's folder), with the
                 image's lower-left pixel as cell (0, 0) at the YAML's origin (y up) and its
                 resolution. Throws hvg::ParseError (naming the file, line and key) for a bad file,
-                including an origin yaw other than 0. */
-            static GridMapPtr fromRosMap(const std::string &yamlPath, const hvg::RosMapOptions &options = {});
+                including an origin yaw other than 0. Fills *info (the YAML's fields) if given. */
+            static GridMapPtr fromRosMap(const std::string &yamlPath, const hvg::RosMapOptions &options = {},
+                                         hvg::RosMapInfo *info = nullptr);
 
             /** \brief An image map placed at (originX, originY) with \e resolution metres per cell.
                 \e rowOrder says which image row is y = 0, and has no default on purpose: a
