@@ -6,7 +6,8 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config
   libompl-dev libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libboost-filesystem-dev
   libboost-program-options-dev libboost-serialization-dev libboost-system-dev
-  libgtest-dev libbenchmark-dev libpng-dev libcairo2-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libgtest-dev libbenchmark-dev libpng-dev libcairo2-dev nlohmann-json3-dev libcli11-dev
+  doxygen
 )
 
 missing=()

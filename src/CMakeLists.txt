@@ -1,15 +1,46 @@
-# The engine: hvg::hvg. Depends on CGAL, Boost and Eigen only, never on OMPL.
-file(GLOB_RECURSE HVG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(hvg ${HVG_SOURCES})
+# The engine: hvg::hvg. Depends on CGAL (with GMP and MPFR), Boost's headers, libpng and threads;
+# never on OMPL. One line a source: new files go in the list of their concern.
+set(HVG_DOMAIN_SOURCES
+    domain/grid.cpp
+    domain/lattice_moves.cpp
+    domain/random_map.cpp)
+set(HVG_GEOMETRY_SOURCES
+    geometry/length.cpp
+    geometry/line_of_sight.cpp
+    geometry/path_validator.cpp
+    geometry/point.cpp)
+set(HVG_IO_SOURCES
+    io/image.cpp
+    io/movingai.cpp)
+set(HVG_SEARCH_SOURCES
+    search/anya.cpp
+    search/astar.cpp
+    search/jps.cpp
+    search/planners.cpp
+    search/theta_star.cpp)
+set(HVG_POST_SOURCES
+    post/greedy.cpp
+    post/hvg.cpp
+    post/hvg_graph.cpp
+    post/hvg_path.cpp
+    post/hvg_scan.cpp
+    post/string_pull.cpp)
+set(HVG_UTIL_SOURCES
+    util/thread_pool.cpp)
+
+add_library(hvg
+            ${HVG_DOMAIN_SOURCES} ${HVG_GEOMETRY_SOURCES} ${HVG_IO_SOURCES} ${HVG_SEARCH_SOURCES}
+            ${HVG_POST_SOURCES} ${HVG_UTIL_SOURCES})
 add_library(hvg::hvg ALIAS hvg)
-target_include_directories(hvg PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(hvg PUBLIC Threads::Threads PRIVATE CGAL::CGAL Boost::boost Eigen3::Eigen)
-# MPFR (exact length comparison, src/geometry/length.cpp) comes with CGAL's GMP support.
+set_target_properties(hvg PROPERTIES EXPORT_NAME hvg VERSION ${PROJECT_VERSION}
+                                     SOVERSION ${PROJECT_VERSION_MAJOR})
+target_compile_features(hvg PUBLIC cxx_std_17)
+target_include_directories(hvg PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# CGAL::CGAL brings GMP and MPFR (exact length comparison, src/geometry/length.cpp, calls MPFR).
+target_link_libraries(hvg PUBLIC Threads::Threads PRIVATE CGAL::CGAL Boost::boost PNG::PNG)
 if(NOT MPFR_LIBRARIES OR NOT GMP_LIBRARIES)
   message(FATAL_ERROR "hvg needs GMP and MPFR (apt-get install libgmp-dev libmpfr-dev)")
 endif()
 target_include_directories(hvg SYSTEM PRIVATE ${MPFR_INCLUDE_DIR} ${GMP_INCLUDE_DIR})
-target_link_libraries(hvg PRIVATE ${MPFR_LIBRARIES} ${GMP_LIBRARIES})
-find_package(PNG REQUIRED)
-target_link_libraries(hvg PRIVATE PNG::PNG)
 hvg_warnings(hvg)

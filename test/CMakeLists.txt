@@ -1,32 +1,60 @@
-# One GoogleTest executable per *_test.cpp file, labelled by its folder (ctest -L geometry).
-function(hvg_add_tests folder)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
-  foreach(source ${sources})
-    get_filename_component(name ${source} NAME_WE)
-    add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-    target_compile_definitions(${name} PRIVATE HVG_SHARED_MAPS_DIR="${HVG_SHARED_MAPS_DIR}"
-                                               HVG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                               HVG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-                                               HVG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    hvg_warnings(${name})
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${folder})
-  endforeach()
+# The GoogleTest suite: one executable a *_test.cpp, ctest label = its folder (ctest -L geometry).
+
+# hvg_add_test(<name> LABEL <label> SOURCES <files> [LIBS <targets>] [DEPENDS <targets>]
+#              [DEFINITIONS <defs>]): a test program linked with GoogleTest and hvg_test_support,
+# its cases discovered by ctest. Used by test/exact and test/property too.
+function(hvg_add_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS;DEPENDS;DEFINITIONS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} hvg::hvg hvg_test_support GTest::gtest
+                                        GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HVG_SHARED_MAPS_DIR="${HVG_SHARED_MAPS_DIR}"
+                                             HVG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             HVG_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                             ${T_DEFINITIONS})
+  target_include_directories(${name} PRIVATE ${HVG_TEST_DIR})
+  if(T_DEPENDS)
+    add_dependencies(${name} ${T_DEPENDS})
+  endif()
+  hvg_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${T_LABEL})
 endfunction()
+set(HVG_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(support)
-hvg_add_tests(domain hvg::hvg hvg_test_support)
-hvg_add_tests(geometry hvg::hvg hvg_test_support CGAL::CGAL)
-hvg_add_tests(io hvg::hvg hvg_test_support)
-hvg_add_tests(search hvg::hvg hvg_test_support)
-hvg_add_tests(post hvg::hvg hvg_test_support)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exact/CMakeLists.txt)
-  add_subdirectory(exact)
-endif()
+
+foreach(t grid_test lattice_moves_test random_map_test)
+  hvg_add_test(${t} LABEL domain SOURCES domain/${t}.cpp)
+endforeach()
+foreach(t length_test line_of_sight_brute_test line_of_sight_test path_validator_test)
+  hvg_add_test(${t} LABEL geometry SOURCES geometry/${t}.cpp LIBS CGAL::CGAL)
+endforeach()
+foreach(t bundled_data_test image_test movingai_test reader_fuzz_test shared_maps_test)
+  hvg_add_test(${t} LABEL io SOURCES io/${t}.cpp)
+endforeach()
+foreach(t anya_test astar_test baselines_shared_maps_test jps_test search_shared_maps_test
+          theta_star_test)
+  hvg_add_test(${t} LABEL search SOURCES search/${t}.cpp)
+endforeach()
+foreach(t greedy_test hvg_test string_pull_test thread_pool_test)
+  hvg_add_test(${t} LABEL post SOURCES post/${t}.cpp)
+endforeach()
+
+add_subdirectory(exact)
+add_subdirectory(property)
+
 if(HVG_BUILD_OMPL)
-  hvg_add_tests(plugins hvg::hvg hvg::ompl hvg_test_support)
+  foreach(t grid_hvg_planner_test grid_validity_test hvg_path_simplifier_test)
+    hvg_add_test(${t} LABEL plugins SOURCES plugins/${t}.cpp LIBS hvg::ompl)
+  endforeach()
 endif()
+
 if(HVG_BUILD_DEMOS)
-  hvg_add_tests(demos hvg::hvg hvg_test_support)
+  # cli_test runs bin/hvg; render_test draws with hvg_render.
+  hvg_add_test(cli_test LABEL demos SOURCES demos/cli_test.cpp LIBS hvg_render DEPENDS hvg_cli
+               DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
+  hvg_add_test(render_test LABEL demos SOURCES demos/render_test.cpp
+               LIBS hvg_render PkgConfig::CAIRO)
 endif()
+
+add_subdirectory(install)

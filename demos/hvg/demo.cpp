@@ -12,8 +12,20 @@ namespace hvg::cli {
 
 namespace {
 
+// The bundled data: <prefix>/share/hvg beside an installed bin/hvg, else the source tree's data/.
+std::string bundledDataDir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        (exe.parent_path() / HVG_DATA_FROM_BIN).lexically_normal();
+    if (std::filesystem::exists(installed / "Berlin_0_256.map", ec)) return installed.string();
+  }
+  return HVG_DATA_DIR;
+}
+
 struct DemoArgs {
-  std::string map = std::string(HVG_DATA_DIR) + "/Berlin_0_256.map";
+  std::string map = bundledDataDir() + "/Berlin_0_256.map";
   // Query 856 of Berlin_0_256.map.scen (bucket 85): across the city, 22 turns after HVG.
   std::string start = "41,156";
   std::string goal = "252,233";
@@ -25,8 +37,8 @@ int runDemo(const DemoArgs& a) {
   const Vertex start = parseLatticePoint("--start", a.start);
   const Vertex goal = parseLatticePoint("--goal", a.goal);
   if (!std::filesystem::exists(a.map))
-    throw Error(a.map + ": the demo map is missing (the bundled data folder is " HVG_DATA_DIR
-                        "; give another with --map)");
+    throw Error(a.map + ": the demo map is missing (the bundled data folder is " +
+                bundledDataDir() + "; give another with --map)");
   const Grid grid = readMap(a.map);
   checkQueryPoint(grid, start, "--start");
   checkQueryPoint(grid, goal, "--goal");
@@ -76,7 +88,7 @@ void addDemoCommand(CLI::App& app, Action* action) {
   CLI::App* sub = app.add_subcommand(
       "demo", "A* + HVG on the bundled Berlin street map; writes hvg-demo.png and hvg-demo.svg.");
   sub->add_option("--out", args->out, "Folder for the pictures (default: the current folder)");
-  sub->add_option("--map", args->map, "Another map (default: the bundled Berlin_0_256.map)");
+  sub->add_option("--map", args->map, "Another map (default: the bundled " + args->map + ")");
   sub->add_option("--start", args->start, "Start lattice point X,Y (default 41,156)");
   sub->add_option("--goal", args->goal, "Goal lattice point X,Y (default 252,233)");
   sub->add_option("--threads", args->threads, "HVG worker threads (0 = all cores)")

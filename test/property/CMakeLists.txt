@@ -4,4 +4,7 @@ add_library(hvg_property_support STATIC path_gen.cpp property_check.cpp watchdog
 target_include_directories(hvg_property_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hvg_property_support PUBLIC hvg_exact hvg::hvg)
 hvg_warnings(hvg_property_support)
-hvg_exact_tests(${CMAKE_CURRENT_SOURCE_DIR} property hvg_property_support hvg_exact hvg_test_support)
+
+foreach(t property_test regressions_test)
+  hvg_add_test(${t} LABEL property SOURCES ${t}.cpp LIBS hvg_property_support hvg_exact)
+endforeach()
