@@ -1,0 +1,35 @@
+# What a user of hvg sees: the docs' code, the installed package, the API reference.
+
+# Every C++ block of README.md and docs/*.md is a file of docs/examples/, included verbatim
+# (docs_test checks that); the programs are built here with the project's warnings and run.
+hvg_add_test(docs_test LABEL docs SOURCES docs_test.cpp)
+add_executable(example_engine ${PROJECT_SOURCE_DIR}/docs/examples/engine.cpp)
+target_link_libraries(example_engine PRIVATE hvg::hvg)
+hvg_warnings(example_engine)
+add_test(NAME example_engine COMMAND example_engine WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(example_engine PROPERTIES LABELS docs)
+if(HVG_BUILD_OMPL)
+  add_executable(example_ompl_rrtconnect ${PROJECT_SOURCE_DIR}/docs/examples/ompl_rrtconnect.cpp)
+  target_link_libraries(example_ompl_rrtconnect PRIVATE hvg::ompl)
+  hvg_warnings(example_ompl_rrtconnect)
+  add_test(NAME example_ompl_rrtconnect COMMAND example_ompl_rrtconnect
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(example_ompl_rrtconnect PROPERTIES LABELS docs)
+endif()
+
+# The three routes of README "Use it from your project", as outside projects, with the build's
+# generator, compilers and compiler launcher (ccache, when the build uses it).
+if(HVG_INSTALL AND HVG_BUILD_OMPL AND HVG_BUILD_DEMOS)
+  add_test(NAME outside_projects
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outside_projects.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/outside)
+  set_tests_properties(outside_projects PROPERTIES
+    LABELS install TIMEOUT 900
+    ENVIRONMENT "HVG_GENERATOR=${CMAKE_GENERATOR};CC=${CMAKE_C_COMPILER};CXX=${CMAKE_CXX_COMPILER};HVG_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+endif()
+
+# The API reference builds without a warning (every public member documented).
+if(TARGET doc)
+  add_test(NAME doc COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc)
+  set_tests_properties(doc PROPERTIES LABELS docs)
+endif()
