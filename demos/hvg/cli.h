@@ -47,7 +47,6 @@ void checkPostName(const std::string& name);
 void checkCombination(const std::string& planner, const std::string& post);
 /// Throws UsageError unless w is a finite weight >= 1 (--weight).
 void checkWeight(double w);
-/// The search named name (checked with checkPlannerName).
 /// The method options that plan and scen share.
 struct MethodArgs {
   std::string planner = "astar";
@@ -60,6 +59,7 @@ void addMethodOptions(CLI::App* sub, MethodArgs* args);
 /// checkPlannerName, checkPostName, checkCombination and checkWeight on the options.
 void checkMethod(const MethodArgs& m);
 
+/// The search named name (checked with checkPlannerName).
 std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight);
 
 /// The result of one post-processing call.

@@ -20,6 +20,8 @@ inline bool isConvexCornerMask(uint8_t m) { return m != 0 && (m & (m - 1)) == 0;
 /// A vertex mask with exactly two blocked cells touching diagonally (a pinch).
 inline bool isPinchMask(uint8_t m) { return m == (kCellSW | kCellNE) || m == (kCellSE | kCellNW); }
 
+/// An occupancy grid, bit-packed by rows and by columns; cells outside the map are blocked. The
+/// Grid owns every word-level read of the map.
 class Grid {
  public:
   Grid() = default;
@@ -28,8 +30,11 @@ class Grid {
   /// blocked[y * width + x] != 0 marks cell (x, y) blocked. Throws hvg::Error on a size mismatch.
   Grid(int width, int height, const std::vector<uint8_t>& blocked);
 
+  /// Cells per row.
   int width() const { return width_; }
+  /// Rows.
   int height() const { return height_; }
+  /// True for a grid without cells.
   bool empty() const { return width_ == 0 || height_ == 0; }
 
   /// Cell (x, y) is blocked; cells outside the map are blocked.
@@ -38,6 +43,7 @@ class Grid {
     const size_t i = static_cast<size_t>(x) + 1;
     return (rows_[static_cast<size_t>(y + 1) * rowWords_ + (i >> 6)] >> (i & 63)) & 1U;
   }
+  /// Not blocked (cells outside the map are blocked).
   bool free(int x, int y) const { return !blocked(x, y); }
 
   /// Edits the map in place: blocks (value true) or frees cell (x, y), keeping the row-major and
@@ -82,9 +88,11 @@ class Grid {
 
   /// Row-major bits: row y (-1..H) is rowWords() words; bit (x + 1) is cell (x, y).
   const uint64_t* rowBits(int y) const { return &rows_[static_cast<size_t>(y + 1) * rowWords_]; }
+  /// Words per row of rowBits().
   size_t rowWords() const { return rowWords_; }
   /// Column-major bits: column x (-1..W) is columnWords() words; bit (y + 1) is cell (x, y).
   const uint64_t* columnBits(int x) const { return &cols_[static_cast<size_t>(x + 1) * colWords_]; }
+  /// Words per column of columnBits().
   size_t columnWords() const { return colWords_; }
 
   /// The map as text, one row a line, '.' free and '@' blocked, row y = 0 first.

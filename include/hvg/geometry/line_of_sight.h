@@ -24,10 +24,15 @@ const char* describe(SegmentRule rule);
 /// along the walk; for kBetweenBlockedCells it is the lattice vertex at (or the lower-left end
 /// of the unit edge along) which the segment passes between blocked cells.
 struct SegmentCheck {
+  /// The rule broken, or kValid.
   SegmentRule rule = SegmentRule::kValid;
+  /// Where, x (see above).
   int x = 0;
+  /// Where, y (see above).
   int y = 0;
+  /// True if no rule is broken.
   bool valid() const { return rule == SegmentRule::kValid; }
+  /// valid().
   explicit operator bool() const { return valid(); }
 };
 

@@ -26,11 +26,15 @@ enum class PathRule : uint8_t {
 /// The verdict on a path. index is the segment (points index and index + 1) or the point at
 /// fault; message() says it all in one English sentence.
 struct PathCheck {
+  /// The rule broken, or kValid.
   PathRule rule = PathRule::kValid;
+  /// The segment or point at fault.
   size_t index = 0;
   SegmentCheck segment;  ///< details when a segment is at fault
   std::string message;   ///< empty when valid
+  /// True if no rule is broken.
   bool valid() const { return rule == PathRule::kValid; }
+  /// valid().
   explicit operator bool() const { return valid(); }
 };
 

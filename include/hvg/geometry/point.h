@@ -10,7 +10,9 @@ namespace hvg {
 
 /// A point in the plane, in cell units.
 struct Point {
+  /// Abscissa (cells).
   double x = 0.0;
+  /// Ordinate (cells).
   double y = 0.0;
 };
 
@@ -19,7 +21,9 @@ inline bool operator!=(const Point& a, const Point& b) { return !(a == b); }
 
 /// A lattice vertex (a corner of cells), in cell units.
 struct Vertex {
+  /// Abscissa (cells).
   int32_t x = 0;
+  /// Ordinate (cells).
   int32_t y = 0;
 };
 

@@ -8,6 +8,7 @@
 
 namespace hvg {
 
+/// How an image's pixels become free and blocked cells.
 struct ImageOptions {
   /// Grey level (0..255, after converting colour to luma) that separates dark from light.
   int threshold = 128;

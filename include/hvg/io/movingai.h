@@ -20,13 +20,21 @@ void writeMovingAiMap(const Grid& grid, const std::string& path);
 /// One query of a scenario. Start and goal are cells; the benchmarks use their top-left corner
 /// (the lattice vertex (x, y)) as the query's lattice points.
 struct ScenarioQuery {
+  /// The file's bucket column.
   int bucket = 0;
+  /// The map file named by the line.
   std::string map;
+  /// The map's width according to the line.
   int width = 0;
+  /// The map's height according to the line.
   int height = 0;
+  /// Start cell, x.
   int startX = 0;
+  /// Start cell, y.
   int startY = 0;
+  /// Goal cell, x.
   int goalX = 0;
+  /// Goal cell, y.
   int goalY = 0;
   double optimalLength = 0.0;  ///< the octile optimum from the file (not the any-angle optimum)
   int line = 0;                ///< line number in the file

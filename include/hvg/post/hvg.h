@@ -14,6 +14,7 @@ namespace hvg {
 
 class ThreadPool;
 
+/// How an HvgEngine runs.
 struct HvgOptions {
   /// Threads taking part in the parallel phases, the caller included (threads - 1 workers are
   /// created once); 0 = std::thread::hardware_concurrency().
@@ -24,6 +25,7 @@ struct HvgOptions {
   size_t parallelThreshold = 1024;
 };
 
+/// What one HVG run did (sizes, times, fallbacks).
 struct HvgStats {
   size_t inputPoints = 0;        ///< points of the path as given
   size_t scanOrigins = 0;        ///< points of the path scanned from (lattice points, and crossings
@@ -58,11 +60,14 @@ struct HvgGraph {
   std::vector<std::pair<size_t, size_t>> edges;  ///< visibility edges, indices into vertices
 };
 
+/// The output of one HVG run.
 struct HvgResult {
   Path path;                 ///< the tautened path; starts and ends exactly at the input's ends
   double length = 0.0;       ///< its Euclidean length
   double inputLength = 0.0;  ///< the input's Euclidean length
+  /// The run's statistics.
   HvgStats stats;
+  /// The graph, filled when HvgOptions::recordGraph.
   HvgGraph graph;
 };
 
@@ -70,17 +75,20 @@ struct HvgResult {
 /// Results do not depend on the number of threads.
 class HvgEngine {
  public:
+  /// An engine with these options; creates its worker threads.
   explicit HvgEngine(HvgOptions options = {});
   ~HvgEngine();
   HvgEngine(const HvgEngine&) = delete;
   HvgEngine& operator=(const HvgEngine&) = delete;
 
+  /// The options given to the constructor.
   const HvgOptions& options() const { return options_; }
 
   /// Tautens a valid path (any polyline: lattice or not). Throws hvg::Error naming the segment
   /// and the rule if options().validateInput and the path is invalid. An empty path gives an
   /// empty result; a single point (or s = g) gives that point.
   HvgResult run(const Grid& grid, const Path& path);
+  /// As run(grid, Path), for a path of lattice vertices.
   HvgResult run(const Grid& grid, const LatticePath& path);
 
  private:

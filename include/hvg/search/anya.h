@@ -26,7 +26,9 @@ class Anya : public GridSearch {
 
   /// An exact rational n / d with d > 0: the x offset from the root per row of travel.
   struct Slope {
+    /// Numerator.
     int64_t n = 0;
+    /// Denominator (> 0).
     int64_t d = 1;
   };
 

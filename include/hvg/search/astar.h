@@ -14,7 +14,9 @@ namespace hvg {
 
 /// An octile length straight + diagonal * sqrt(2), kept exactly as two move counts.
 struct OctileLength {
+  /// Unit moves.
   int64_t straight = 0;
+  /// Diagonal moves.
   int64_t diagonal = 0;
   /// The length as a double (for reporting only).
   double value() const;
@@ -79,6 +81,7 @@ class AStar : public GridSearch {
 
   SearchResult search(const Vertex& start, const Vertex& goal) override;
   const char* name() const override { return weight_ == 1.0 ? "astar" : "wastar"; }
+  /// The heuristic's weight (1 for A*).
   double weight() const { return weight_; }
 
  private:

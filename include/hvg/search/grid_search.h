@@ -11,6 +11,7 @@ namespace hvg {
 
 /// What a search returns. A query with no path is a normal result (found == false), not an error.
 struct SearchResult {
+  /// Whether start and goal are connected.
   bool found = false;
   /// Start to goal. Grid searches give every lattice vertex visited; any-angle searches their
   /// turning points.
@@ -20,6 +21,8 @@ struct SearchResult {
   size_t generated = 0;  ///< nodes pushed on the open list
 };
 
+/// A search between two lattice vertices of a grid (the grid must outlive it); see
+/// planners.h for the searches by name.
 class GridSearch {
  public:
   virtual ~GridSearch() = default;

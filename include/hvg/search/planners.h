@@ -11,8 +11,8 @@
 namespace hvg {
 
 /// A search bound to grid (which must outlive it): "astar", "wastar" (weighted A* with the given
-/// weight), "jps", and the any-angle baselines once registered. Throws hvg::Error listing the
-/// valid names for an unknown name, or for a bad weight.
+/// weight), "jps", and the any-angle searches "theta", "lazytheta" and "anya". Throws hvg::Error
+/// listing the valid names for an unknown name, or for a bad weight.
 std::unique_ptr<GridSearch> makeSearch(const std::string& name, const Grid& grid,
                                        double weight = 3.0);
 

@@ -59,6 +59,7 @@ class AnyAngleLatticeSearch : public GridSearch {
 /// it (exact line of sight, pinch-wedge rule at the parent), else the expanding state.
 class ThetaStar : public AnyAngleLatticeSearch {
  public:
+  /// A search bound to grid (which must outlive it).
   explicit ThetaStar(const Grid& grid) : AnyAngleLatticeSearch(grid, false) {}
   const char* name() const override { return "theta"; }
 };
@@ -67,6 +68,7 @@ class ThetaStar : public AnyAngleLatticeSearch {
 /// expanded, falling back to the best expanded lattice neighbour.
 class LazyThetaStar : public AnyAngleLatticeSearch {
  public:
+  /// A search bound to grid (which must outlive it).
   explicit LazyThetaStar(const Grid& grid) : AnyAngleLatticeSearch(grid, true) {}
   const char* name() const override { return "lazytheta"; }
 };

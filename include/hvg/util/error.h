@@ -15,11 +15,14 @@ class Error : public std::runtime_error {
 /// A file that could not be read or parsed. what() is "file:line: message" (line 0: whole file).
 class ParseError : public Error {
  public:
+  /// The error at line of file (0: the whole file).
   ParseError(std::string file, int line, const std::string& message)
       : Error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message),
         file_(std::move(file)),
         line_(line) {}
+  /// The file at fault.
   const std::string& file() const { return file_; }
+  /// The line at fault (0: the whole file).
   int line() const { return line_; }
 
  private:

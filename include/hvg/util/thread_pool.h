@@ -15,6 +15,7 @@
 
 namespace hvg {
 
+/// A fixed set of worker threads, created once, that run parallelFor loops.
 class ThreadPool {
  public:
   /// A pool that runs parallelFor on `threads` threads in all: the caller and threads - 1
