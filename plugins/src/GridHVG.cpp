@@ -1,20 +1,25 @@
 /* hvg OMPL plugin: the GridHVG planner. */
 #include "hvg_ompl/GridHVG.h"
 
+#include <ompl/base/GenericParam.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
+#include <ompl/util/String.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 #include <utility>
 
 #include "hvg/geometry/line_of_sight.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"
-#include "hvg_ompl/GridValidityChecker.h"
 
 namespace ompl
 {
@@ -89,12 +94,81 @@ namespace ompl
                 return path;
             }
 
-            std::string joinNames(const std::vector<std::string> &names)
+            std::string joinNames(const std::vector<std::string> &names, const char *separator = ",")
             {
                 std::string out;
                 for (const std::string &n : names)
-                    out += (out.empty() ? "" : ",") + n;
+                    out += (out.empty() ? "" : separator) + n;
                 return out;
+            }
+
+            // A planner parameter whose setValue() checks the text and returns false, with an
+            // OMPL_WARN naming the value and the allowed range, instead of throwing or wrapping
+            // (OMPL's SpecificParam reads "-1" as 4294967295 for an unsigned).
+            class CheckedParam : public base::GenericParam
+            {
+            public:
+                using Setter = std::function<bool(const std::string &)>;  // false: bad value
+                using Getter = std::function<std::string()>;
+
+                CheckedParam(const std::string &name, Setter setter, Getter getter, const std::string &range,
+                             std::string allowed)
+                    : GenericParam(name),
+                      setter_(std::move(setter)),
+                      getter_(std::move(getter)),
+                      allowed_(std::move(allowed))
+                {
+                    setRangeSuggestion(range);
+                }
+
+                bool setValue(const std::string &value) override
+                {
+                    if (setter_(value))
+                        return true;
+                    OMPL_WARN("GridHVG: parameter '%s': '%s' is not allowed (%s); the value stays '%s'", name_.c_str(),
+                              value.c_str(), allowed_.c_str(), getter_().c_str());
+                    return false;
+                }
+
+                std::string getValue() const override
+                {
+                    return getter_();
+                }
+
+            private:
+                Setter setter_;
+                Getter getter_;
+                std::string allowed_;
+            };
+
+            // The whole text is a decimal number (no sign for unsigned values).
+            bool parseDouble(const std::string &text, double &value)
+            {
+                if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
+                    return false;
+                char *end = nullptr;
+                errno = 0;
+                value = std::strtod(text.c_str(), &end);
+                return errno == 0 && end == text.c_str() + text.size();
+            }
+
+            bool parseUnsigned(const std::string &text, unsigned long &value)
+            {
+                if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
+                    return false;
+                value = std::stoul(text);
+                return true;
+            }
+
+            bool parseBool(const std::string &text, bool &value)
+            {
+                if (text == "1" || text == "true")
+                    value = true;
+                else if (text == "0" || text == "false")
+                    value = false;
+                else
+                    return false;
+                return true;
             }
         }  // namespace
 
@@ -106,11 +180,51 @@ namespace ompl
             specs_.multithreaded = false;
             specs_.recognizedGoal = base::GOAL_SAMPLEABLE_REGION;
 
-            declareParam<std::string>("search", this, &GridHVG::setSearch, &GridHVG::getSearch,
-                                      joinNames(hvg::searchNames()));
-            declareParam<double>("weight", this, &GridHVG::setWeight, &GridHVG::getWeight, "1.:0.5:10.");
-            declareParam<unsigned>("threads", this, &GridHVG::setThreads, &GridHVG::getThreads, "0:1:64");
-            declareParam<bool>("post_process", this, &GridHVG::setPostProcess, &GridHVG::getPostProcess, "0,1");
+            const std::vector<std::string> names = hvg::searchNames();
+            params().add(std::make_shared<CheckedParam>(
+                "search",
+                [this, names](const std::string &v)
+                {
+                    if (std::find(names.begin(), names.end(), v) == names.end())
+                        return false;
+                    setSearch(v);
+                    return true;
+                },
+                [this] { return search_; }, joinNames(names), "one of " + joinNames(names, ", ")));
+            params().add(std::make_shared<CheckedParam>(
+                "weight",
+                [this](const std::string &v)
+                {
+                    double w = 0.0;
+                    if (!parseDouble(v, w) || !std::isfinite(w) || w < 1.0)
+                        return false;
+                    setWeight(w);
+                    return true;
+                },
+                [this] { return ompl::toString(weight_); }, "1.:0.5:10.", "a finite number >= 1"));
+            params().add(std::make_shared<CheckedParam>(
+                "threads",
+                [this](const std::string &v)
+                {
+                    unsigned long t = 0;
+                    if (!parseUnsigned(v, t) || t > base::GridMap::MAX_THREADS)
+                        return false;
+                    setThreads(static_cast<unsigned>(t));
+                    return true;
+                },
+                [this] { return std::to_string(threads_); }, "0:1:64",
+                "an integer from 0 (one per hardware thread) to " + std::to_string(base::GridMap::MAX_THREADS)));
+            params().add(std::make_shared<CheckedParam>(
+                "post_process",
+                [this](const std::string &v)
+                {
+                    bool b = false;
+                    if (!parseBool(v, b))
+                        return false;
+                    setPostProcess(b);
+                    return true;
+                },
+                [this] { return std::string(postProcess_ ? "1" : "0"); }, "0,1", "0, 1, false or true"));
         }
 
         GridHVG::~GridHVG()
@@ -122,7 +236,7 @@ namespace ompl
         {
             const std::vector<std::string> names = hvg::searchNames();
             if (std::find(names.begin(), names.end(), search) == names.end())
-                throw Exception("GridHVG: unknown search '" + search + "'; valid: " + joinNames(names));
+                throw Exception("GridHVG: unknown search '" + search + "'; valid: " + joinNames(names, ", "));
             if (search != search_)
                 searcher_.reset();
             search_ = search;
@@ -139,6 +253,10 @@ namespace ompl
 
         void GridHVG::setThreads(unsigned threads)
         {
+            if (threads > base::GridMap::MAX_THREADS)
+                throw Exception("GridHVG: " + std::to_string(threads) +
+                                " threads requested; the range is 0 (one per hardware thread) to " +
+                                std::to_string(base::GridMap::MAX_THREADS));
             if (threads != threads_)
                 engine_.reset();
             threads_ = threads;
@@ -165,17 +283,11 @@ namespace ompl
             if (!base::GridMap::isSupportedSpace(si_->getStateSpace().get()))
                 throw Exception("GridHVG: state space '" + si_->getStateSpace()->getName() +
                                 "' is neither RealVector (dimension >= 2) nor SE2");
-            base::GridMapPtr map = givenMap_;
-            if (!map)
-            {
-                auto checker = std::dynamic_pointer_cast<base::GridValidityChecker>(si_->getStateValidityChecker());
-                if (checker)
-                    map = checker->getGridMap();
-            }
+            const base::GridMapPtr map = base::GridMap::find(givenMap_, *si_);
             if (!map)
                 throw Exception("GridHVG: no grid map: pass one to the constructor or use a GridValidityChecker");
             if (map != map_)
-                searcher_.reset();
+                searcher_.reset();  // solve() also rebuilds it when the grid is edited in place
             map_ = map;
         }
 
@@ -199,18 +311,28 @@ namespace ompl
 
             const base::StateSpace *space = si_->getStateSpace().get();
             const hvg::Grid &grid = map_->getGrid();
+            const auto worldText = [&](const base::State *state)
+            {
+                const hvg::Point c = map_->cellPoint(space, state);
+                double x = 0.0;
+                double y = 0.0;
+                map_->toWorld(c, x, y);
+                return "(" + ompl::toString(x) + ", " + ompl::toString(y) + ") m in the world frame";
+            };
             const hvg::Point s = map_->cellPoint(space, start);
             const hvg::Point g = map_->cellPoint(space, goal);
             const std::vector<Candidate> startCandidates = latticeCandidates(grid, s);
             const std::vector<Candidate> goalCandidates = latticeCandidates(grid, g);
             if (startCandidates.empty())
             {
-                OMPL_ERROR("%s: the start (%g, %g) touches no free cell of the grid", getName().c_str(), s.x, s.y);
+                OMPL_ERROR("%s: the start, at (%g, %g) in cell units (%s), touches no free cell of the grid",
+                           getName().c_str(), s.x, s.y, worldText(start).c_str());
                 return base::PlannerStatus::INVALID_START;
             }
             if (goalCandidates.empty())
             {
-                OMPL_ERROR("%s: the goal (%g, %g) touches no free cell of the grid", getName().c_str(), g.x, g.y);
+                OMPL_ERROR("%s: the goal, at (%g, %g) in cell units (%s), touches no free cell of the grid",
+                           getName().c_str(), g.x, g.y, worldText(goal).c_str());
                 return base::PlannerStatus::INVALID_GOAL;
             }
             if (ptc)
@@ -219,8 +341,14 @@ namespace ompl
             // Phase 1: the grid search (not interruptible). All the corners of one free cell are
             // mutually reachable, so the first candidates decide whether a path exists; later ones
             // only matter if joining at a pinch corner bends the path from one wedge into the other.
-            if (!searcher_)
+            // The search keeps tables sized and derived from its grid: rebuilt when the map was
+            // edited in place (hvg::Grid::revision()) or is another one.
+            if (!searcher_ || searcherGrid_ != &grid || searcherRevision_ != grid.revision())
+            {
                 searcher_ = hvg::makeSearch(search_, grid, weight_);
+                searcherGrid_ = &grid;
+                searcherRevision_ = grid.revision();
+            }
             hvg::Path gridPath;
             bool found = false;
             for (const Candidate &sc : startCandidates)
@@ -272,11 +400,7 @@ namespace ompl
             if (postProcess_ && !ptc)
             {
                 if (!engine_)
-                {
-                    hvg::HvgOptions options;
-                    options.threads = threads_;
-                    engine_ = std::make_unique<hvg::HvgEngine>(options);
-                }
+                    engine_ = base::GridMap::makeEngine(threads_, true);
                 try
                 {
                     hvg::HvgResult result = engine_->run(grid, gridPath);
@@ -296,34 +420,20 @@ namespace ompl
                 OMPL_INFORM("%s: out of time after the grid search; returning the grid path", getName().c_str());
 
             // The solution, re-checked in the world frame (the ends are the exact start and goal).
-            auto path = std::make_shared<PathGeometric>(si_);
-            auto writePath = [&](const hvg::Path &points)
-            {
-                path->clear();
-                for (std::size_t i = 0; i < points.size(); ++i)
-                {
-                    base::State *state = si_->allocState();
-                    if (i + 1 == points.size())
-                        si_->copyState(state, goal);
-                    else
-                        si_->copyState(state, start);
-                    if (i != 0 && i + 1 != points.size())
-                        map_->setCellPoint(space, state, points[i]);
-                    path->getStates().push_back(state);
-                }
-                map_->assignYaw(space, *path);
-                return hvg::validatePath(grid, map_->cellPath(*path));
-            };
-            hvg::PathCheck check = writePath(finalPath);
+            auto path = std::make_shared<PathGeometric>(si_, start, goal);
+            std::vector<base::State *> removed;  // none: the path has no state between its ends yet
+            hvg::PathCheck check = map_->writeCellPath(*si_, *path, finalPath, removed);
             if (!check.valid() && tautened)
             {
-                OMPL_WARN("%s: the tautened path is invalid in the world frame (%s); returning the grid path",
-                          getName().c_str(), check.message.c_str());
-                check = writePath(gridPath);
+                OMPL_WARN(
+                    "%s: the tautened path is invalid in the world frame (%s; cell units); returning the "
+                    "grid path",
+                    getName().c_str(), check.message.c_str());
+                check = map_->writeCellPath(*si_, *path, gridPath, removed);
             }
             if (!check.valid())
             {
-                OMPL_ERROR("%s: the grid path is invalid in the world frame: %s", getName().c_str(),
+                OMPL_ERROR("%s: the grid path is invalid in the world frame: %s (cell units)", getName().c_str(),
                            check.message.c_str());
                 return base::PlannerStatus::ABORT;
             }

@@ -2,14 +2,15 @@
 #include "hvg_ompl/HVGPathSimplifier.h"
 
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "hvg/geometry/length.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
-#include "hvg_ompl/GridValidityChecker.h"
 
 namespace ompl
 {
@@ -25,6 +26,10 @@ namespace ompl
 
         void HVGPathSimplifier::setThreads(unsigned threads)
         {
+            if (threads > base::GridMap::MAX_THREADS)
+                throw Exception("HVGPathSimplifier: " + std::to_string(threads) +
+                                " threads requested; the range is 0 (one per hardware thread) to " +
+                                std::to_string(base::GridMap::MAX_THREADS));
             if (threads != threads_)
                 engine_.reset();
             threads_ = threads;
@@ -32,13 +37,26 @@ namespace ompl
 
         base::GridMapPtr HVGPathSimplifier::getGridMap() const
         {
-            if (map_)
-                return map_;
-            auto checker = std::dynamic_pointer_cast<base::GridValidityChecker>(si_->getStateValidityChecker());
-            return checker ? checker->getGridMap() : nullptr;
+            return base::GridMap::find(map_, *si_);
+        }
+
+        void HVGPathSimplifier::release(std::vector<base::State *> &states, bool free) const
+        {
+            if (free)
+                for (base::State *s : states)
+                    si_->freeState(s);
+            states.clear();
         }
 
         bool HVGPathSimplifier::hvg(PathGeometric &path)
+        {
+            std::vector<base::State *> removed;
+            const bool changed = tauten(path, removed);
+            release(removed, freeStates());
+            return changed;
+        }
+
+        bool HVGPathSimplifier::tauten(PathGeometric &path, std::vector<base::State *> &removed)
         {
             const base::GridMapPtr map = getGridMap();
             if (!map)
@@ -65,18 +83,15 @@ namespace ompl
             const hvg::PathCheck check = hvg::validatePath(grid, input);
             if (!check.valid())
             {
-                OMPL_WARN("HVGPathSimplifier: the path is invalid on the grid and is left as it is: %s",
-                          check.message.c_str());
+                OMPL_WARN(
+                    "HVGPathSimplifier: the path is invalid on the grid (positions in cell units, "
+                    "cell = (world - origin) / resolution) and is left as it is: %s",
+                    check.message.c_str());
                 return false;
             }
 
             if (!engine_)
-            {
-                hvg::HvgOptions options;
-                options.threads = threads_;
-                options.validateInput = false;  // validated above, with the message reported
-                engine_ = std::make_unique<hvg::HvgEngine>(options);
-            }
+                engine_ = base::GridMap::makeEngine(threads_, false);  // validated above, with the message
             hvg::HvgResult result;
             try
             {
@@ -88,45 +103,18 @@ namespace ompl
                 return false;
             }
             lastStats_ = result.stats;
-            const hvg::Path &output = result.path;
-            if (result.stats.returnedInput || output.size() < 2 || output == input)
+            if (result.stats.returnedInput || result.path.size() < 2 || result.path == input)
                 return false;
 
-            // The new path: the input's first and last states, fresh states in between.
-            std::vector<base::State *> &states = path.getStates();
-            std::vector<base::State *> fresh;
-            fresh.reserve(output.size());
-            fresh.push_back(states.front());
-            for (std::size_t i = 1; i + 1 < output.size(); ++i)
-            {
-                base::State *s = si_->allocState();
-                si_->copyState(s, states.front());  // SE2: a defined yaw before assignYaw sets it
-                map->setCellPoint(space, s, output[i]);
-                fresh.push_back(s);
-            }
-            fresh.push_back(states.back());
-
-            // Re-check what was written, in the world frame it now lives in.
-            hvg::Path written;
-            written.reserve(fresh.size());
-            for (const base::State *s : fresh)
-                written.push_back(map->cellPoint(space, s));
-            const hvg::PathCheck after = hvg::validatePath(grid, written);
+            const hvg::PathCheck after = map->writeCellPath(*si_, path, result.path, removed);
             if (!after.valid())
             {
                 OMPL_WARN(
-                    "HVGPathSimplifier: the tautened path became invalid in the world frame (%s); "
-                    "the input is kept",
+                    "HVGPathSimplifier: the tautened path became invalid in the world frame (positions in "
+                    "cell units): %s; the input is kept",
                     after.message.c_str());
-                for (std::size_t i = 1; i + 1 < fresh.size(); ++i)
-                    si_->freeState(fresh[i]);
                 return false;
             }
-
-            for (std::size_t i = 1; i + 1 < states.size(); ++i)
-                si_->freeState(states[i]);
-            states.swap(fresh);
-            map->assignYaw(space, path);
             return true;
         }
 
@@ -140,27 +128,54 @@ namespace ompl
             if (!hvg::validatePath(map->getGrid(), input).valid())
                 return hvg(path);  // warns and leaves it
 
+            // Two candidates, on copies that own their states: the removed ones are always freed.
+            std::vector<base::State *> removed;
             PathGeometric taut(path);
-            hvg(taut);
+            tauten(taut, removed);
+            release(removed, true);
             const hvg::HvgStats tautStats = lastStats_;
             const hvg::Path tautCells = map->cellPath(taut);
+
             PathGeometric shortcut(path);
+            const bool userFrees = freeStates();
+            freeStates(true);
             simplifyMax(shortcut);
+            freeStates(userFrees);
             hvg::Path shortcutCells = map->cellPath(shortcut);
             bool useShortcut = false;
             if (hvg::validatePath(map->getGrid(), shortcutCells).valid())
             {
-                hvg(shortcut);
+                tauten(shortcut, removed);
+                release(removed, true);
                 shortcutCells = map->cellPath(shortcut);
                 useShortcut = hvg::isNotLonger(shortcutCells, tautCells);
             }
             if (!useShortcut)
                 lastStats_ = tautStats;
+            const PathGeometric &best = useShortcut ? shortcut : taut;
             const hvg::Path &bestCells = useShortcut ? shortcutCells : tautCells;
             if (bestCells == input || !hvg::isNotLonger(bestCells, input))
                 return false;
-            PathGeometric &best = useShortcut ? shortcut : taut;
-            path = best;
+
+            // Into the user's path: its first state object is kept, as by hvg(), and so is the last
+            // unless simplifyMax moved to another goal state (with a GoalSampleableRegion).
+            std::vector<base::State *> &states = path.getStates();
+            if (!si_->equalStates(states.back(), best.getState(static_cast<unsigned int>(best.getStateCount() - 1))))
+            {
+                removed.push_back(states.back());
+                states.back() = si_->cloneState(best.getState(static_cast<unsigned int>(best.getStateCount() - 1)));
+            }
+            const std::size_t n = best.getStateCount();
+            for (std::size_t i = 1; i + 1 < states.size(); ++i)
+                removed.push_back(states[i]);
+            std::vector<base::State *> written;
+            written.reserve(n);
+            written.push_back(states.front());
+            for (std::size_t i = 1; i + 1 < n; ++i)
+                written.push_back(si_->cloneState(best.getState(static_cast<unsigned int>(i))));
+            written.push_back(states.back());
+            states.swap(written);
+            release(removed, freeStates());
             return true;
         }
 
@@ -181,7 +196,7 @@ namespace ompl
             HVGPathSimplifier simplifier(ss.getSpaceInformation(), map, pdef->getGoal());
             const bool changed = simplifier.hvg(*path);
             if (stats != nullptr)
-                *stats = simplifier.lastStats();
+                *stats = simplifier.getLastHvgStats();
             return changed;
         }
     }  // namespace geometric

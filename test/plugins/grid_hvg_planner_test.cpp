@@ -13,6 +13,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -171,6 +172,96 @@ TEST_F(PlannerHand, SearchesAndPostProcessingAreParameters) {
   EXPECT_THROW(q.planner->setSearch("bogus"), ompl::Exception);
   EXPECT_THROW(q.planner->setWeight(0.5), ompl::Exception);
   EXPECT_EQ(q.planner->getName(), "GridHVG");
+}
+
+TEST_F(PlannerHand, BadParameterValuesReturnFalseAndChangeNothing) {
+  Query q = makeQuery(map, og::GRID_SPACE_REAL_VECTOR_2);
+  ompl::base::ParamSet& params = q.planner->params();
+  // Every name of the registry is accepted, under the parameter and the setter alike.
+  for (const std::string& name : hvg::searchNames()) {
+    EXPECT_TRUE(params.setParam("search", name)) << name;
+    EXPECT_EQ(q.planner->getSearch(), name);
+  }
+  EXPECT_TRUE(params.setParam("search", "jps"));
+  for (const char* bad : {"bogus", "", "JPS", "jps "}) {
+    EXPECT_FALSE(params.setParam("search", bad)) << bad;
+    EXPECT_EQ(q.planner->getSearch(), "jps");
+  }
+  EXPECT_TRUE(params.setParam("weight", "2"));
+  for (const char* bad : {"0.5", "-3", "nan", "inf", "abc", "", "2x", " 2"}) {
+    EXPECT_FALSE(params.setParam("weight", bad)) << bad;
+    EXPECT_EQ(q.planner->getWeight(), 2.0);
+  }
+  EXPECT_TRUE(params.setParam("threads", "0"));  // one per hardware thread
+  EXPECT_TRUE(params.setParam("threads", "1024"));
+  EXPECT_TRUE(params.setParam("threads", "2"));
+  for (const char* bad : {"-1", "1025", "4294967295", "99999999999", "1.5", "two", ""}) {
+    EXPECT_FALSE(params.setParam("threads", bad)) << bad;
+    EXPECT_EQ(q.planner->getThreads(), 2u);
+  }
+  EXPECT_THROW(q.planner->setThreads(4000000000u), ompl::Exception);
+  for (const char* bad : {"2", "yes", ""}) EXPECT_FALSE(params.setParam("post_process", bad));
+  EXPECT_TRUE(q.planner->getPostProcess());
+  EXPECT_TRUE(params.setParam("post_process", "false"));
+  EXPECT_FALSE(q.planner->getPostProcess());
+  std::string value;
+  EXPECT_TRUE(params.getParam("threads", value));
+  EXPECT_EQ(value, "2");
+  // The rejected values left a planner that solves.
+  setStartGoal(map, q.ss, {0, 5}, {8, 5});
+  EXPECT_EQ(q.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+TEST_F(PlannerHand, AGridEditedInPlaceGetsANewSearch) {
+  // A wall from the bottom border to the top one: start and goal are apart.
+  auto walled = std::make_shared<ob::GridMap>(
+      hvg::gridFromRows({"..@@....", "..@@....", "..@@....", "..@@....", "..@@...."}));
+  for (const char* search : {"astar", "jps", "anya"}) {
+    Query q = makeQuery(walled, og::GRID_SPACE_REAL_VECTOR_2);
+    ASSERT_TRUE(q.planner->params().setParam("search", search));
+    setStartGoal(walled, q.ss, {0.5, 0.5}, {7.5, 0.5});
+    EXPECT_EQ(q.ss->solve(1.0), ob::PlannerStatus::ABORT) << search;
+    // Open a gap in the wall, in place (GridMap hands out its grid; the edit bumps revision()).
+    auto& grid = const_cast<hvg::Grid&>(walled->getGrid());
+    const uint64_t revision = grid.revision();
+    grid.setBlockedRect(2, 4, 3, 4, false);
+    ASSERT_GT(grid.revision(), revision);
+    q.ss->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_EQ(q.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION) << search;
+    const std::vector<hvg::Point> points = walled->cellPath(q.ss->getSolutionPath());
+    EXPECT_TRUE(hvg::validatePath(grid, points).valid());
+    // Close it again: the planner must see the wall again.
+    grid.setBlockedRect(2, 4, 3, 4, true);
+    q.ss->getProblemDefinition()->clearSolutionPaths();
+    EXPECT_EQ(q.ss->solve(1.0), ob::PlannerStatus::ABORT) << search;
+  }
+}
+
+TEST_F(PlannerHand, ErrorsThatPrintPositionsNameTheFrame) {
+  // The start is inside a blocked cell of a map whose origin and resolution are not the
+  // identity: the message gives the cell units and the world frame in metres.
+  auto placed = std::make_shared<ob::GridMap>(hvg::gridFromRows({"..@.", "...."}), 10.0, 20.0, 0.5);
+  auto space = placed->makeRealVectorStateSpace();
+  og::SimpleSetup loose(space);
+  loose.setStateValidityChecker([](const ob::State*) { return true; });
+  loose.setPlanner(std::make_shared<og::GridHVG>(loose.getSpaceInformation(), placed));
+  ob::ScopedState<> a(space), b(space);
+  a[0] = 11.25, a[1] = 20.25, b[0] = 10.25, b[1] = 20.25;  // cell point (2.5, 0.5): blocked
+  loose.setStartAndGoalStates(a, b);
+  ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+  struct Capture : ompl::msg::OutputHandler {
+    std::string text;
+    void log(const std::string& t, ompl::msg::LogLevel, const char*, int) override { text += t; }
+  };
+  auto capture = std::make_shared<Capture>();
+  ompl::msg::useOutputHandler(capture.get());
+  const ob::PlannerStatus status = loose.solve(1.0);
+  ompl::msg::restorePreviousOutputHandler();
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  EXPECT_EQ(status, ob::PlannerStatus::INVALID_START);
+  EXPECT_NE(capture->text.find("(2.5, 0.5) in cell units"), std::string::npos) << capture->text;
+  EXPECT_NE(capture->text.find("(11.25, 20.25) m in the world frame"), std::string::npos)
+      << capture->text;
 }
 
 TEST_F(PlannerHand, PlannerDataHoldsTheSolution) {

@@ -4,6 +4,7 @@
 // invalid input, grid paths, yaw, the world frame and simplifySolutionWithHVG.
 #include <gtest/gtest.h>
 
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -11,9 +12,11 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -250,7 +253,8 @@ TEST_F(SimplifierHand, GridPathGivesTheEnginesResult) {
   EXPECT_NEAR(hvg::pathLength(got), expected.length, 1e-12);
   // Around the wall's bottom: (0,4) -> (2,1) -> (4,1) -> (6,4).
   EXPECT_NEAR(hvg::pathLength(got), 2.0 * std::hypot(2.0, 3.0) + 2.0, 1e-12);
-  EXPECT_GT(simplifier.lastStats().graphVertices, 0u);
+  EXPECT_GT(simplifier.getLastHvgStats().graphVertices, 0u);
+  EXPECT_EQ(&simplifier.lastStats(), &simplifier.getLastHvgStats());  // the old name, kept
   // Already taut: unchanged.
   EXPECT_FALSE(simplifier.hvg(path));
 }
@@ -275,6 +279,140 @@ TEST_F(SimplifierHand, SE2EndsKeepTheirYawAndYawModesApply) {
     else
       EXPECT_GT(std::fabs(std::remainder(s->getYaw() - yaw0, 2 * M_PI)), 0.0);
   }
+}
+
+// The states a path held, with copies of their values, to check after a simplifier ran that the
+// ones it dropped were neither freed (under AddressSanitizer a read of a freed state fails) nor
+// kept in the path, and to free them as OMPL's freeStates(false) contract asks.
+struct KeptStates {
+  ob::SpaceInformationPtr si;
+  std::vector<ob::State*> states;
+  std::vector<ob::State*> copies;
+
+  KeptStates(const ob::SpaceInformationPtr& space, const og::PathGeometric& path) : si(space) {
+    for (ob::State* s : const_cast<og::PathGeometric&>(path).getStates()) {
+      states.push_back(s);
+      copies.push_back(si->cloneState(s));
+    }
+  }
+
+  // Checks every kept state against its copy; frees those not in the path (the caller's now).
+  int checkAndFreeDropped(const og::PathGeometric& path) {
+    const std::vector<ob::State*>& now = const_cast<og::PathGeometric&>(path).getStates();
+    int dropped = 0;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      EXPECT_TRUE(si->equalStates(states[i], copies[i])) << "state " << i << " changed or freed";
+      if (std::find(now.begin(), now.end(), states[i]) == now.end()) {
+        si->freeState(states[i]);
+        ++dropped;
+      }
+      si->freeState(copies[i]);
+    }
+    return dropped;
+  }
+};
+
+TEST_F(SimplifierHand, FreeStatesFalseLeavesTheDroppedStatesToTheCaller) {
+  auto ss = og::makeGridSimpleSetup(map);
+  const std::vector<hvg::Point> detour = {
+      {0.5, 4.5}, {0.5, 0.5}, {1.5, 0.2}, {5.5, 0.5}, {5.5, 4.5}};
+  og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+  simplifier.freeStates(false);
+  og::PathGeometric path = makePath(map, ss, detour);
+  KeptStates kept(ss->getSpaceInformation(), path);
+  ASSERT_TRUE(simplifier.hvg(path));
+  EXPECT_EQ(path.getStates().front(), kept.states.front());  // the ends are the input's objects
+  EXPECT_EQ(path.getStates().back(), kept.states.back());
+  EXPECT_EQ(kept.checkAndFreeDropped(path), 3);  // the three intermediate states
+  EXPECT_TRUE(hvg::validatePath(map->getGrid(), map->cellPath(path)).valid());
+}
+
+TEST_F(SimplifierHand, FreeStatesFalseIsHonouredWithShortcutsToo) {
+  auto ss = og::makeGridSimpleSetup(map);
+  const std::vector<hvg::Point> detour = {
+      {0.5, 4.5}, {0.5, 0.5}, {1.5, 0.2}, {5.5, 0.5}, {5.5, 4.5}};
+  og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+  simplifier.freeStates(false);
+  og::PathGeometric path = makePath(map, ss, detour);
+  KeptStates kept(ss->getSpaceInformation(), path);
+  ASSERT_TRUE(simplifier.hvgWithShortcuts(path));
+  EXPECT_EQ(path.getStates().front(), kept.states.front());
+  EXPECT_EQ(path.getStates().back(), kept.states.back());
+  EXPECT_EQ(kept.checkAndFreeDropped(path), 3);
+  // Under the wall, round its corners (2, 1) and (4, 1).
+  EXPECT_NEAR(map->planarLength(path),
+              hvg::distance(hvg::Point{0.5, 4.5}, hvg::Point{2, 1}) + 2.0 +
+                  hvg::distance(hvg::Point{4, 1}, hvg::Point{5.5, 4.5}),
+              1e-9);
+  // With the default (free the dropped states) LeakSanitizer sees no leak and nothing is freed
+  // twice.
+  og::HVGPathSimplifier freeing(ss->getSpaceInformation());
+  og::PathGeometric other = makePath(map, ss, detour);
+  EXPECT_TRUE(freeing.hvgWithShortcuts(other));
+  EXPECT_TRUE(freeing.hvg(other) == false);
+}
+
+TEST_F(SimplifierHand, CoordinatesBeyondXyAreInterpolatedByArcLength) {
+  // RealVector(3): z goes from 5 at the start to 6 at the goal along the tautened path.
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds bounds(3);
+  bounds.setLow(0, 0.0), bounds.setHigh(0, 6.0), bounds.setLow(1, 0.0), bounds.setHigh(1, 5.0);
+  bounds.setLow(2, 0.0), bounds.setHigh(2, 10.0);
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  ob::setGridValidity(si, map);
+  si->setup();
+  og::PathGeometric path(si);
+  ob::ScopedState<> s(space);
+  const std::vector<std::array<double, 3>> points = {
+      {0.5, 4.5, 5.0}, {0.5, 0.5, 9.0}, {5.5, 0.5, 1.0}, {5.5, 4.5, 6.0}};
+  for (const auto& p : points) {
+    s[0] = p[0], s[1] = p[1], s[2] = p[2];
+    path.append(s.get());
+  }
+  og::HVGPathSimplifier simplifier(si);
+  ASSERT_TRUE(simplifier.hvg(path));
+  ASSERT_EQ(path.getStateCount(), 4u);  // start, (2, 1), (4, 1), goal
+  const std::vector<hvg::Point> cells = map->cellPath(path);
+  const double total = hvg::pathLength(cells);
+  double along = 0.0;
+  for (unsigned i = 0; i < path.getStateCount(); ++i) {
+    if (i > 0) along += hvg::distance(cells[i - 1], cells[i]);
+    const double z = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values[2];
+    EXPECT_NEAR(z, 5.0 + along / total, 1e-12) << "state " << i;
+  }
+  EXPECT_TRUE(path.check());
+}
+
+TEST(SimplifierClasses, LoopRoundAnIslandMayEndInAShorterClass) {
+  // An island of 4 x 4 blocked cells in a 20 x 20 map; the input goes round it once on its way
+  // from (2, 2) to (18, 2). Every path homotopic to it winds round the island and so reaches
+  // y >= 12 (the island's top), which costs at least 2 x (12 - 2) = 20; hvg() ends at the
+  // straight segment, length 16, in a shorter class.
+  std::vector<std::string> rows(20, std::string(20, '.'));
+  for (int y = 8; y < 12; ++y) rows[static_cast<std::size_t>(y)].replace(8, 4, "@@@@");
+  auto map = std::make_shared<ob::GridMap>(hvg::gridFromRows(rows));
+  auto ss = og::makeGridSimpleSetup(map);
+  const std::vector<hvg::Point> loop = {{2, 2},  {7, 7}, {13, 7}, {13, 13},
+                                        {7, 13}, {7, 7}, {18, 2}};
+  og::PathGeometric path = makePath(map, ss, loop);
+  ASSERT_TRUE(hvg::validatePath(map->getGrid(), map->cellPath(path)).valid());
+  og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+  ASSERT_TRUE(simplifier.hvg(path));
+  EXPECT_TRUE(hvg::validatePath(map->getGrid(), map->cellPath(path)).valid());
+  EXPECT_LT(map->planarLength(path), 20.0);
+  EXPECT_NEAR(map->planarLength(path), 16.0, 1e-12);
+}
+
+TEST(SimplifierThreads, CountsAreBounded) {
+  auto map = std::make_shared<ob::GridMap>(hvg::gridFromRows({"..", ".."}));
+  auto ss = og::makeGridSimpleSetup(map);
+  og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+  simplifier.setThreads(0);
+  simplifier.setThreads(ob::GridMap::MAX_THREADS);
+  EXPECT_THROW(simplifier.setThreads(ob::GridMap::MAX_THREADS + 1), ompl::Exception);
+  EXPECT_THROW(simplifier.setThreads(static_cast<unsigned>(-1)), ompl::Exception);
+  EXPECT_EQ(simplifier.getThreads(), ob::GridMap::MAX_THREADS);
 }
 
 TEST(SimplifierWorldFrame, FineResolutionPathsWrapCornersExactly) {

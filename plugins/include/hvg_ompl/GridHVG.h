@@ -4,6 +4,7 @@
 
 #include <ompl/base/Planner.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,18 +24,24 @@ namespace ompl
         /** \class ompl::geometric::GridHVGPtr
             \brief A shared pointer wrapper for ompl::geometric::GridHVG */
 
-        /** \brief Grid search on the corner lattice (A*, weighted A* or Jump Point Search),
-            then the Homotopic Visibility Graph: the Euclidean-shortest path homotopic to the
-            grid path.
+        /** \brief A search on the corner lattice of the grid (any of hvg::searchNames(): A*, weighted
+            A*, Jump Point Search, or an any-angle search), then the Homotopic Visibility Graph,
+            whose path is never longer than the shortest path homotopic to the search's path.
 
             The OMPL start and goal may be anywhere in the free space: each is joined by a
             straight, valid segment to the nearest corner of a free cell that contains it (a
             non-pinch corner where possible), and the search runs between those lattice
             vertices; HVG then tautens the whole path, from the exact start to the exact goal.
 
-            Parameters: \e search ("astar", "wastar" or "jps"), \e weight (of wastar, >= 1),
-            \e threads (of the HVG engine, 0 = one per hardware thread) and \e post_process (run
-            HVG, or return the grid path).
+            Parameters (params().setParam() returns false, with an OMPL_WARN naming the value and
+            the allowed range, for a bad value): \e search (one of "astar", "wastar", "jps",
+            "theta", "lazytheta", "anya", the names of hvg::searchNames()), \e weight (of wastar,
+            a finite number >= 1), \e threads (of the HVG engine, 0 = one per hardware thread, at
+            most base::GridMap::MAX_THREADS) and \e post_process (run HVG, or return the grid
+            path).
+
+            The search object is made once per map and parameter set and reused across solve()
+            calls; it is made anew when the grid was edited in place (hvg::Grid::revision()).
 
             The termination condition is checked before the search, between the search and HVG,
             and after HVG; a running search or HVG pass is not interrupted. If the condition
@@ -50,43 +57,56 @@ namespace ompl
 
             ~GridHVG() override;
 
+            /** \brief Plans from the first start state to the first goal state (see the class
+                comment for the statuses). */
             base::PlannerStatus solve(const base::PlannerTerminationCondition &ptc) override;
 
+            /** \brief Forgets the last solution (the search object is kept). */
             void clear() override;
 
+            /** \brief Finds the grid map; throws ompl::Exception if there is none or the state
+                space is not supported. */
             void setup() override;
 
             /** \brief The vertices and edges of the last solution. */
             void getPlannerData(base::PlannerData &data) const override;
 
-            /** \brief "astar", "wastar" or "jps"; throws ompl::Exception for another name. */
+            /** \brief One of hvg::searchNames() ("astar", "wastar", "jps", "theta", "lazytheta",
+                "anya"); throws ompl::Exception for another name. */
             void setSearch(const std::string &search);
 
+            /** \brief The search's name. */
             const std::string &getSearch() const
             {
                 return search_;
             }
 
-            /** \brief The weight of "wastar"; throws ompl::Exception unless >= 1. */
+            /** \brief The weight of "wastar"; throws ompl::Exception unless finite and >= 1. */
             void setWeight(double weight);
 
+            /** \brief The weight of "wastar". */
             double getWeight() const
             {
                 return weight_;
             }
 
+            /** \brief The HVG engine's threads, 0 (one per hardware thread) to
+                base::GridMap::MAX_THREADS; throws ompl::Exception above that. */
             void setThreads(unsigned threads);
 
+            /** \brief The HVG engine's threads (0 = one per hardware thread). */
             unsigned getThreads() const
             {
                 return threads_;
             }
 
+            /** \brief Whether HVG runs on the search's path (else the path is the search's). */
             void setPostProcess(bool postProcess)
             {
                 postProcess_ = postProcess;
             }
 
+            /** \brief Whether HVG runs on the search's path. */
             bool getPostProcess() const
             {
                 return postProcess_;
@@ -105,12 +125,13 @@ namespace ompl
                 return lastStats_;
             }
 
-            /** \brief The lattice vertices the last query's search ran between. */
+            /** \brief The lattice vertex the last query's search started from. */
             const hvg::Vertex &getLastStartVertex() const
             {
                 return lastStartVertex_;
             }
 
+            /** \brief The lattice vertex the last query's search ended at. */
             const hvg::Vertex &getLastGoalVertex() const
             {
                 return lastGoalVertex_;
@@ -127,6 +148,8 @@ namespace ompl
             bool postProcess_{true};
 
             std::unique_ptr<hvg::GridSearch> searcher_;
+            const hvg::Grid *searcherGrid_{nullptr};
+            std::uint64_t searcherRevision_{0};
             std::unique_ptr<hvg::HvgEngine> engine_;
 
             std::vector<base::State *> solution_;

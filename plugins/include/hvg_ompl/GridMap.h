@@ -7,10 +7,13 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/ClassForward.h>
 
+#include <memory>
 #include <vector>
 
 #include "hvg/domain/grid.h"
+#include "hvg/geometry/path_validator.h"
 #include "hvg/geometry/point.h"
+#include "hvg/post/hvg.h"
 
 namespace ompl
 {
@@ -62,11 +65,13 @@ namespace ompl
                 return grid_;
             }
 
+            /** \brief The world x of the grid's lower-left corner (metres). */
             double getOriginX() const
             {
                 return originX_;
             }
 
+            /** \brief The world y of the grid's lower-left corner (metres). */
             double getOriginY() const
             {
                 return originY_;
@@ -88,11 +93,13 @@ namespace ompl
             /** \brief Throws ompl::Exception unless 0 <= tolerance < 0.5. */
             void setSnapTolerance(double tolerance);
 
+            /** \brief How new SE2 states get their yaw. */
             YawMode getYawMode() const
             {
                 return yawMode_;
             }
 
+            /** \brief Sets how new SE2 states get their yaw. */
             void setYawMode(YawMode mode)
             {
                 yawMode_ = mode;
@@ -132,7 +139,43 @@ namespace ompl
                 following getYawMode(); the first and last state are not changed. */
             void assignYaw(const StateSpace *space, geometric::PathGeometric &path) const;
 
+            // ---- Shared by HVGPathSimplifier and GridHVG: writing cell paths, map, engine ----
+
+            /** \brief Writes the cell path \e cells into \e path, whose first and last state objects are
+                kept (cells.front() and cells.back() must be their points): the states between them
+                are replaced by new ones, allocated through \e si, at cells[1 .. n-2].
+
+                Each new state starts as a copy of the first one; then its x and y are set
+                (setCellPoint), the coordinates of a RealVectorStateSpace beyond the first two are
+                interpolated linearly from the first state's to the last state's by x-y arc length
+                along the new path, and the yaw of SE2 states follows getYawMode() (assignYaw).
+
+                The written path is read back through cellPoint() and checked with
+                hvg::validatePath. If the conversion to the world frame made it invalid, the new
+                states are freed, \e path is left as it was, and the failed check is returned.
+                Otherwise the replaced states are appended to \e removed: the caller frees them, or
+                not (PathSimplifier::freeStates()). */
+            hvg::PathCheck writeCellPath(const SpaceInformation &si, geometric::PathGeometric &path,
+                                         const std::vector<hvg::Point> &cells, std::vector<State *> &removed) const;
+
+            /** \brief \e given if not null, else the map of the GridValidityChecker of \e si (null if
+                it has none). */
+            static GridMapPtr find(const GridMapPtr &given, const SpaceInformation &si);
+
+            /** \brief The largest thread count the plugin's classes accept (0 means one per hardware
+                thread). */
+            static constexpr unsigned MAX_THREADS = 1024;
+
+            /** \brief An HVG engine with \e threads workers (0 = one per hardware thread); with
+                \e validateInput false, the caller has validated the paths (and reported why not).
+                Throws ompl::Exception if threads > MAX_THREADS. */
+            static std::unique_ptr<hvg::HvgEngine> makeEngine(unsigned threads, bool validateInput);
+
         private:
+            /** Linear interpolation, by x-y arc length, of the coordinates beyond x and y of the
+                states strictly between the first and the last (RealVectorStateSpace(n > 2) only). */
+            void interpolateOtherCoordinates(const StateSpace *space, geometric::PathGeometric &path) const;
+
             double toWorldCoordinate(double c, double origin) const;
             double toCellCoordinate(double w, double origin) const;
 

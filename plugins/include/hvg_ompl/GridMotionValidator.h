@@ -61,6 +61,7 @@ namespace ompl
             /** \brief Throws ompl::Exception unless tolerance > 0. */
             void setTolerance(double tolerance);
 
+            /** \brief The map the validator tests against. */
             const GridMapPtr &getGridMap() const
             {
                 return map_;

@@ -28,6 +28,7 @@ namespace ompl
                 >= 2) nor SE2, or if \e map is null. */
             GridValidityChecker(const SpaceInformationPtr &si, GridMapPtr map);
 
+            /** \brief True iff the state's point is finite and in the closure of a free cell. */
             bool isValid(const State *state) const override;
 
             /** \brief The Euclidean distance, in metres, from the state's point to the nearest

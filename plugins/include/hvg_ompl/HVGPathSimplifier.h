@@ -6,6 +6,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include <memory>
+#include <vector>
 
 #include "hvg/post/hvg.h"
 #include "hvg_ompl/GridMap.h"
@@ -21,14 +22,18 @@ namespace ompl
         /** \class ompl::geometric::HVGPathSimplifierPtr
             \brief A shared pointer wrapper for ompl::geometric::HVGPathSimplifier */
 
-        /** \brief A PathSimplifier that can also replace a path on a grid by the shortest path
-            homotopic to it, with hvg's Homotopic Visibility Graph (Senthil Kumar, Aine, Likhachev,
-            "Euclidean Distance-Optimal Post-Processing of Grid-Based Paths", AAAI 2021).
+        /** \brief A PathSimplifier that can also tauten a path on a grid with hvg's Homotopic
+            Visibility Graph (Senthil Kumar, Aine, Likhachev, "Euclidean Distance-Optimal
+            Post-Processing of Grid-Based Paths", AAAI 2021).
 
             hvg() accepts any valid path on the grid: grid paths, and the polylines of sampling
-            planners (RRTConnect, RRT*, PRM, ...). The result is never longer than the input, in
-            the x-y plane. The grid is the one given to the constructor, or else the one of the
-            SpaceInformation's GridValidityChecker.
+            planners (RRTConnect, RRT*, PRM, ...). Its result is never longer, in the x-y plane,
+            than the shortest path homotopic to the input (so never longer than the input); it
+            may end in a shorter homotopy class. The grid is the one given to the constructor, or
+            else the one of the SpaceInformation's GridValidityChecker.
+
+            Like OMPL's own simplifiers, hvg() and hvgWithShortcuts() free the states they remove
+            from a path only if freeStates() is true (the default).
 
             OMPL's SimpleSetup and Benchmark call the base class's non-virtual simplify() on a
             simplifier they create themselves, so this class cannot be slipped in there: call
@@ -45,35 +50,59 @@ namespace ompl
 
             ~HVGPathSimplifier() override;
 
-            /** \brief Tautens \e path in place: afterwards it is the shortest path homotopic to the
-                input (its first and last states are the input's, unchanged). States are reused
-                or allocated and freed through the SpaceInformation. Returns true if the path
-                changed. If the path is not valid under the exact grid rules, or no grid is
-                known, the path is left untouched, an OMPL_WARN says why, and false is returned.
-                The written path is re-checked after its conversion to the world frame; should
-                rounding ever make it invalid, the input is kept (with a warning). */
+            /** \brief Tautens \e path in place. The result is valid, and in the x-y plane never longer
+                than the shortest path homotopic to the input; it may be shorter than that, in
+                another homotopy class (an input that loops round an obstacle may lose the loop).
+
+                The first and last state objects are the input's, unchanged; every state in between
+                is new, allocated through the SpaceInformation (a copy of the first state, moved to
+                its point: the coordinates of a RealVectorStateSpace beyond x and y are interpolated
+                from the first state's to the last's by x-y arc length, and the yaw of SE2 states
+                follows GridMap::getYawMode()). The replaced states are freed if freeStates() is
+                true, and left to the caller otherwise.
+
+                Returns true if the path changed. If the path is not valid under the exact grid
+                rules, or no grid is known, the path is left untouched, an OMPL_WARN says why
+                (positions in cell units), and false is returned. The written path is re-checked
+                after its conversion to the world frame; should rounding ever make it invalid, the
+                input is kept (with a warning). */
             bool hvg(PathGeometric &path);
 
-            /** \brief hvg() is optimal within the input's homotopy class, but OMPL's shortcutting may
-                leave that class for a shorter one (when a shortcut jumps over an obstacle the
-                input winds around). This runs hvg() on a copy of \e path and on a copy first
-                simplified by simplifyMax(), and keeps the shorter valid result (x-y length): the
-                result is never longer than simplifyMax() alone nor than hvg() alone. Returns true
-                if the path changed; an invalid input is left untouched (with a warning). The
+            /** \brief hvg() does not look for shorter homotopy classes, and OMPL's shortcutting may
+                reach one (when a shortcut jumps over an obstacle the input winds around). This
+                runs hvg() on a copy of \e path and on a copy first simplified by simplifyMax(),
+                and keeps the shorter valid result (x-y length, compared exactly): the result is
+                never longer than simplifyMax() alone nor than hvg() alone. Returns true if the
+                path changed; an invalid input is left untouched (with a warning). The
                 simplifyMax() copy is used only if it passes the exact grid check (it may not, if
-                the SpaceInformation uses OMPL's sampling motion validator). */
+                the SpaceInformation uses OMPL's sampling motion validator).
+
+                The first state object of \e path is kept, and so is the last unless simplifyMax()
+                moved to another state of a sampleable goal region; the states between are new.
+                The replaced states are freed if freeStates() is true, and left to the caller
+                otherwise (the copies' own states are always freed). */
             bool hvgWithShortcuts(PathGeometric &path);
 
-            /** \brief The statistics of the last hvg() call that ran the engine. */
+            /** \brief The statistics of the last hvg() call that ran the engine (for
+                hvgWithShortcuts(), those of the candidate kept). */
+            const hvg::HvgStats &getLastHvgStats() const
+            {
+                return lastStats_;
+            }
+
+            /** \brief The same as getLastHvgStats().
+                \deprecated The name of earlier versions; use getLastHvgStats() (GridHVG's name). */
             const hvg::HvgStats &lastStats() const
             {
                 return lastStats_;
             }
 
-            /** \brief The engine's worker threads (0 = one per hardware thread); the result does
-                not depend on it. */
+            /** \brief The engine's worker threads, 0 (one per hardware thread) to
+                base::GridMap::MAX_THREADS; the result does not depend on it. Throws
+                ompl::Exception above that range. */
             void setThreads(unsigned threads);
 
+            /** \brief The engine's worker threads (0 = one per hardware thread). */
             unsigned getThreads() const
             {
                 return threads_;
@@ -84,6 +113,12 @@ namespace ompl
             base::GridMapPtr getGridMap() const;
 
         private:
+            /** hvg() without freeing: the replaced states are appended to \e removed. */
+            bool tauten(PathGeometric &path, std::vector<base::State *> &removed);
+
+            /** Frees \e states if \e free, and empties the list either way. */
+            void release(std::vector<base::State *> &states, bool free) const;
+
             base::GridMapPtr map_;
             unsigned threads_{1};
             std::unique_ptr<hvg::HvgEngine> engine_;
