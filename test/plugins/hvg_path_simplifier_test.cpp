@@ -281,9 +281,9 @@ TEST_F(SimplifierHand, SE2EndsKeepTheirYawAndYawModesApply) {
   }
 }
 
-// The states a path held, with copies of their values, to check after a simplifier ran that the
-// ones it dropped were neither freed (under AddressSanitizer a read of a freed state fails) nor
-// kept in the path, and to free them as OMPL's freeStates(false) contract asks.
+// The states a path (RealVector(2)) held, with copies of their values, to check after a simplifier
+// ran that the ones it dropped were neither freed (under AddressSanitizer a read of a freed state
+// fails) nor kept in the path, and to free them as OMPL's freeStates(false) contract asks.
 struct KeptStates {
   ob::SpaceInformationPtr si;
   std::vector<ob::State*> states;
@@ -301,7 +301,10 @@ struct KeptStates {
     const std::vector<ob::State*>& now = const_cast<og::PathGeometric&>(path).getStates();
     int dropped = 0;
     for (std::size_t i = 0; i < states.size(); ++i) {
-      EXPECT_TRUE(si->equalStates(states[i], copies[i])) << "state " << i << " changed or freed";
+      // Read here, in instrumented code (OMPL's own equalStates is not built with ASan).
+      const double* v = states[i]->as<ob::RealVectorStateSpace::StateType>()->values;
+      const double* c = copies[i]->as<ob::RealVectorStateSpace::StateType>()->values;
+      EXPECT_TRUE(v[0] == c[0] && v[1] == c[1]) << "state " << i << " changed";
       if (std::find(now.begin(), now.end(), states[i]) == now.end()) {
         si->freeState(states[i]);
         ++dropped;
@@ -382,6 +385,24 @@ TEST_F(SimplifierHand, CoordinatesBeyondXyAreInterpolatedByArcLength) {
     EXPECT_NEAR(z, 5.0 + along / total, 1e-12) << "state " << i;
   }
   EXPECT_TRUE(path.check());
+}
+
+TEST_F(SimplifierHand, AGridEditedInPlaceIsSeenByTheNextCall) {
+  auto ss = og::makeGridSimpleSetup(map);
+  const std::vector<hvg::Point> around = {{0.5, 4.5}, {0.5, 0.5}, {5.5, 0.5}, {5.5, 4.5}};
+  og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+  og::PathGeometric first = makePath(map, ss, around);
+  ASSERT_TRUE(simplifier.hvg(first));  // round the wall's corners (2, 1) and (4, 1)
+  // Block cell (1, 1) in place: the taut path now bends at (1, 1) instead of (2, 1).
+  auto& grid = const_cast<hvg::Grid&>(map->getGrid());
+  grid.setBlocked(1, 1, true);
+  og::PathGeometric second = makePath(map, ss, around);
+  ASSERT_TRUE(simplifier.hvg(second));
+  EXPECT_TRUE(hvg::validatePath(grid, map->cellPath(second)).valid());
+  EXPECT_NEAR(map->planarLength(second),
+              hvg::distance(hvg::Point{0.5, 4.5}, hvg::Point{1, 1}) + 3.0 +
+                  hvg::distance(hvg::Point{4, 1}, hvg::Point{5.5, 4.5}),
+              1e-12);
 }
 
 TEST(SimplifierClasses, LoopRoundAnIslandMayEndInAShorterClass) {
