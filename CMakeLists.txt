@@ -20,8 +20,10 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-# CGAL asks for this; hvg does not rely on CGAL's default rounding mode checks in Release.
+# CGAL asks for this; hvg does not rely on CGAL's default rounding mode checks in Release. Its
+# end-of-configuration hook would warn in a parent project about the parent's build type.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+set(CGAL_SKIP_CMAKE_HOOKS TRUE)
 
 # Tests, benchmarks and demos default to ON only when hvg is the top-level project (and the tests
 # only if BUILD_TESTING, CTest's switch, is not OFF).

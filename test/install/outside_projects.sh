@@ -42,7 +42,13 @@ mkdir -p "$WORK/find_package"
 cp "$EXAMPLES/find_package/CMakeLists.txt" "$WORK/find_package/"
 cp "$EXAMPLES/ompl_rrtconnect.cpp" "$WORK/find_package/main.cpp"
 cmake -S "$WORK/find_package" -B "$WORK/find_package/build" "${configure_args[@]}" \
-      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$PREFIX" > "$WORK/find_package.log"
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$PREFIX" > "$WORK/find_package.log" 2>&1 ||
+  { cat "$WORK/find_package.log"; exit 1; }
+if grep -q "CMake Warning" "$WORK/find_package.log"; then
+  cat "$WORK/find_package.log"
+  echo "find_package(hvg) made CMake warn"
+  exit 1
+fi
 cmake --build "$WORK/find_package/build" >> "$WORK/find_package.log"
 "$WORK/find_package/build/app" "$MAP"
 
@@ -72,7 +78,13 @@ cp "$EXAMPLES/add_subdirectory/CMakeLists.txt" "$WORK/add_subdirectory/"
 cp "$EXAMPLES/engine.cpp" "$WORK/add_subdirectory/main.cpp"
 ln -s "$SRC" "$WORK/add_subdirectory/hvg"
 cmake -S "$WORK/add_subdirectory" -B "$WORK/add_subdirectory/build" "${configure_args[@]}" \
-      "${c_args[@]}" -DBUILD_SHARED_LIBS=ON > "$WORK/add_subdirectory.log"
+      "${c_args[@]}" -DBUILD_SHARED_LIBS=ON > "$WORK/add_subdirectory.log" 2>&1 ||
+  { cat "$WORK/add_subdirectory.log"; exit 1; }
+if grep -q "CMake Warning" "$WORK/add_subdirectory.log"; then
+  cat "$WORK/add_subdirectory.log"
+  echo "hvg as a subproject made CMake warn in the parent"
+  exit 1
+fi
 cache=$WORK/add_subdirectory/build/CMakeCache.txt
 grep -qx 'CMAKE_BUILD_TYPE:STRING=' "$cache" || { echo "the parent's build type was set"; exit 1; }
 for o in HVG_BUILD_TESTS HVG_BUILD_DEMOS HVG_BUILD_BENCH HVG_INSTALL; do
