@@ -19,6 +19,7 @@ enum class ImageRowOrder : uint8_t {
   kBottomRowIsY0,
 };
 
+/// How an image's pixels become free and blocked cells.
 struct ImageOptions {
   /// Grey level (0..255, after converting colour to luma) that separates dark from light.
   int threshold = 128;
@@ -32,8 +33,8 @@ struct ImageOptions {
 
 /// Decoded pixels, row 0 at the top of the image: 8-bit grey (colour as Rec. 601 luma) and alpha.
 struct ImagePixels {
-  int width = 0;
-  int height = 0;
+  int width = 0;               ///< pixels per row
+  int height = 0;              ///< rows
   std::vector<uint8_t> grey;   ///< grey[y * width + x]
   std::vector<uint8_t> alpha;  ///< empty: the image is opaque
 };

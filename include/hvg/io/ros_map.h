@@ -13,10 +13,10 @@ namespace hvg {
 
 /// The fields of a map_server YAML file.
 struct RosMapInfo {
-  std::string image;        ///< the image file, as written (relative to the YAML's folder)
-  double resolution = 0.0;  ///< metres per cell, > 0
-  double originX = 0.0;     ///< world pose of the lower-left pixel's lower-left corner
-  double originY = 0.0;
+  std::string image;          ///< the image file, as written (relative to the YAML's folder)
+  double resolution = 0.0;    ///< metres per cell, > 0
+  double originX = 0.0;       ///< world x of the lower-left pixel's lower-left corner (metres)
+  double originY = 0.0;       ///< world y of that corner (metres)
   double originYaw = 0.0;     ///< radians; readRosMap refuses a non-zero yaw
   bool negate = false;        ///< true: white is occupied
   double occupiedThresh = 0;  ///< occupancy probability above which a cell is occupied
@@ -24,6 +24,7 @@ struct RosMapInfo {
   std::string mode;           ///< "trinary" (the default), "scale" or "raw"
 };
 
+/// How readRosMap turns map_server cell values into blocked and free cells.
 struct RosMapOptions {
   /// Unknown cells (trinary and scale modes' -1, raw mode's 255) are free instead of blocked.
   bool unknownIsFree = false;
