@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <queue>
 #include <utility>
@@ -89,7 +90,50 @@ struct HeapOrder {
 
 enum Decision : uint8_t { kSkip = 0, kBlocked = 1, kVisible = 2 };
 
+GraphVertex endpointVertex(const Point& p) {
+  GraphVertex v;
+  v.pos = p;
+  v.isLattice = isLattice(p);
+  if (v.isLattice) v.lattice = toVertex(p);
+  return v;
+}
+
+GraphVertex latticeVertex(const Grid& grid, const Vertex& at) {
+  GraphVertex v;
+  v.pos = toPoint(at);
+  v.lattice = at;
+  v.isLattice = true;
+  const uint8_t m = grid.vertexMask(at.x, at.y);
+  // Blocked cell NE or SW: the useful edge lines leave it on one side when dx * dy <= 0.
+  if (m == kCellNE || m == kCellSW || m == (kCellNE | kCellSW)) v.tangent = -1;
+  if (m == kCellNW || m == kCellSE || m == (kCellNW | kCellSE)) v.tangent = +1;
+  if (grid.isPinch(at.x, at.y)) v.pinchMask = m;
+  return v;
+}
+
 }  // namespace
+
+std::vector<GraphVertex> graphVertices(const Grid& grid, const Point& s, const Point& g,
+                                       const std::vector<Vertex>& pathCorners,
+                                       const CornerFamilies& families) {
+  std::vector<Vertex> both;
+  std::set_intersection(families.horizontal.begin(), families.horizontal.end(),
+                        families.vertical.begin(), families.vertical.end(),
+                        std::back_inserter(both));
+  std::vector<Vertex> inner;
+  std::set_union(pathCorners.begin(), pathCorners.end(), both.begin(), both.end(),
+                 std::back_inserter(inner));
+  std::vector<GraphVertex> vertices;
+  vertices.reserve(inner.size() + 2);
+  vertices.push_back(endpointVertex(s));
+  vertices.push_back(endpointVertex(g));
+  for (const Vertex& v : inner) {
+    const Point p = toPoint(v);
+    if (p == s || p == g) continue;
+    vertices.push_back(latticeVertex(grid, v));
+  }
+  return vertices;
+}
 
 GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
                         ThreadPool* pool, size_t parallelThreshold) {

@@ -38,6 +38,37 @@ struct PathCrossings {
 /// Exact crossings of a polyline (finite points inside the map's closure) with the lattice lines.
 PathCrossings pathCrossings(const Path& path);
 
+/// Corners and pinches among the lattice points of the path, sorted by (y, x).
+std::vector<Vertex> pathCorners(const Grid& grid, const PathCrossings& crossings);
+
+/// One scan of Algorithm 1: from a lattice vertex next to a crossing, along the crossing's line.
+struct ScanOrigin {
+  Vertex from;  ///< the first lattice vertex the scan visits
+  int dir = 0;  ///< kE, kW (horizontal line) or kN, kS (vertical line)
+  bool stopAtFrom =
+      false;  ///< a corner at `from` stops the scan (the crossing is not a lattice point)
+  bool horizontal = false;  ///< its corner joins V_h (else V_v)
+  Point crossing;           ///< where the path meets the line (for pictures)
+};
+
+/// Two scans per crossing: slot 2 k backward and 2 k + 1 forward for the k-th crossing of the
+/// horizontal crossings followed by the vertical ones (the only slot <-> crossing mapping).
+std::vector<ScanOrigin> scanOrigins(const PathCrossings& crossings);
+
+/// Every scan, each into its own slot, spread over the pool when there are many.
+std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& origins,
+                               ThreadPool* pool, size_t parallelThreshold);
+
+/// V_h and V_v: the corners where the horizontal (vertical) scans stopped, plus the convex
+/// corners of the path itself (a scan walks past a corner at its origin), sorted, no repeats.
+struct CornerFamilies {
+  std::vector<Vertex> horizontal;
+  std::vector<Vertex> vertical;
+};
+CornerFamilies cornerFamilies(const Grid& grid, const std::vector<ScanOrigin>& origins,
+                              const std::vector<ScanStop>& stops,
+                              const std::vector<Vertex>& pathCorners);
+
 /// One vertex of the graph: s (index 0), g (index 1), then lattice vertices.
 struct GraphVertex {
   Point pos;
@@ -48,6 +79,12 @@ struct GraphVertex {
   /// Vertex mask when the vertex is an intermediate pinch (two search states, one per wedge).
   uint8_t pinchMask = 0;
 };
+
+/// V_HVG = {s, g} + the path's corners + (V_h n V_v): s and g first, then lattice vertices by
+/// (y, x) without repeats (a lattice s or g is not repeated).
+std::vector<GraphVertex> graphVertices(const Grid& grid, const Point& s, const Point& g,
+                                       const std::vector<Vertex>& pathCorners,
+                                       const CornerFamilies& families);
 
 struct GraphSearch {
   bool found = false;

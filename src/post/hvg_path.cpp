@@ -120,4 +120,11 @@ PathCrossings pathCrossings(const Path& path) {
   return pc;  // horizontal is sorted by (y, x): so are the lattice points
 }
 
+std::vector<Vertex> pathCorners(const Grid& grid, const PathCrossings& crossings) {
+  std::vector<Vertex> corners;
+  for (const Vertex& v : crossings.latticePoints)
+    if (grid.isConvexCorner(v.x, v.y) || grid.isPinch(v.x, v.y)) corners.push_back(v);
+  return corners;
+}
+
 }  // namespace hvg::detail

@@ -2,12 +2,15 @@
 // of the cells on its two sides (rows y - 1 and y for the horizontal line y, columns x - 1 and x
 // for the vertical line x); vertex i of the line is bit j = i + 1, so bit j of a strip is the cell
 // just after the vertex and bit j - 1 the cell just before it.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
 #include "hvg/domain/lattice_moves.h"
 #include "hvg/post/hvg.h"
 #include "hvg/util/error.h"
+#include "hvg/util/thread_pool.h"
+#include "hvg_internal.h"
 
 namespace hvg {
 
@@ -86,5 +89,79 @@ ScanStop scanLine(const Grid& grid, const Vertex& from, int dir, bool stopAtFrom
   }
   return stop;
 }
+
+namespace detail {
+
+namespace {
+
+// The first lattice vertex reached going backward (left, down) and forward from a crossing.
+int32_t backwardStart(int64_t pos2) { return static_cast<int32_t>((pos2 - (pos2 & 1)) / 2); }
+int32_t forwardStart(int64_t pos2) { return static_cast<int32_t>((pos2 + (pos2 & 1)) / 2); }
+
+void addOrigins(const std::vector<LineCrossing>& crossings, bool horizontal,
+                std::vector<ScanOrigin>& out) {
+  for (const LineCrossing& c : crossings) {
+    ScanOrigin o;
+    o.stopAtFrom = (c.pos2 & 1) != 0;  // from a lattice point of the path: walk past its corner
+    o.horizontal = horizontal;
+    o.crossing = c.at;
+    o.from =
+        horizontal ? Vertex{backwardStart(c.pos2), c.line} : Vertex{c.line, backwardStart(c.pos2)};
+    o.dir = horizontal ? kW : kS;
+    out.push_back(o);
+    o.from =
+        horizontal ? Vertex{forwardStart(c.pos2), c.line} : Vertex{c.line, forwardStart(c.pos2)};
+    o.dir = horizontal ? kE : kN;
+    out.push_back(o);
+  }
+}
+
+void sortUnique(std::vector<Vertex>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+}  // namespace
+
+std::vector<ScanOrigin> scanOrigins(const PathCrossings& crossings) {
+  std::vector<ScanOrigin> out;
+  out.reserve(2 * (crossings.horizontal.size() + crossings.vertical.size()));
+  addOrigins(crossings.horizontal, true, out);
+  addOrigins(crossings.vertical, false, out);
+  return out;
+}
+
+std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& origins,
+                               ThreadPool* pool, size_t parallelThreshold) {
+  const size_t n = origins.size();
+  std::vector<ScanStop> stops(n);
+  auto scan = [&](size_t lo, size_t hi) {
+    for (size_t t = lo; t < hi; ++t)
+      stops[t] = scanLine(grid, origins[t].from, origins[t].dir, origins[t].stopAtFrom);
+  };
+  if (pool && pool->size() > 1 && n >= 2 * parallelThreshold)
+    pool->parallelFor(0, n, (n + 4 * pool->size() - 1) / (4 * pool->size()), scan);
+  else
+    scan(0, n);
+  return stops;
+}
+
+CornerFamilies cornerFamilies(const Grid& grid, const std::vector<ScanOrigin>& origins,
+                              const std::vector<ScanStop>& stops,
+                              const std::vector<Vertex>& pathCorners) {
+  CornerFamilies f;
+  for (size_t t = 0; t < origins.size(); ++t)
+    if (stops[t].corner) (origins[t].horizontal ? f.horizontal : f.vertical).push_back(stops[t].at);
+  for (const Vertex& v : pathCorners)  // a corner at a scan's origin counts for both families
+    if (grid.isConvexCorner(v.x, v.y)) {
+      f.horizontal.push_back(v);
+      f.vertical.push_back(v);
+    }
+  sortUnique(f.horizontal);
+  sortUnique(f.vertical);
+  return f;
+}
+
+}  // namespace detail
 
 }  // namespace hvg
