@@ -33,43 +33,97 @@ bool tangentAllows(const GraphVertex& v, int p) {
   return v.tangent == 0 || p == 0 || p == v.tangent;
 }
 
-// An exact negative test: samples the segment a-b at the middles of the first few columns (rows
-// for a steep segment) from each end; a sample strictly inside a blocked cell proves the segment
-// invalid. Most segments between far-apart vertices fail here, near one of their ends.
-bool probeBlocked(const Grid& grid, const Vertex& a, const Vertex& b) {
-  int64_t dx = b.x - a.x;
-  int64_t dy = b.y - a.y;
-  if (dx == 0 || dy == 0) return false;
-  const bool steep = std::abs(dy) > std::abs(dx);
-  if (steep) std::swap(dx, dy);  // frame: major axis first
-  const int64_t major = std::abs(dx);
-  const int64_t sMajor = dx > 0 ? 1 : -1;
-  constexpr int64_t kProbes = 3;
-  for (int end = 0; end < 2; ++end) {
-    const Vertex& o = end == 0 ? a : b;
-    const int64_t om = steep ? o.y : o.x;
-    const int64_t on = steep ? o.x : o.y;
-    const int64_t dir = end == 0 ? sMajor : -sMajor;
-    const int64_t minor = end == 0 ? dy : -dy;
-    for (int64_t k = 0; k < kProbes && k < major; ++k) {
-      // Minor coordinate at major offset k + 1/2 from o: on + minor * (2k + 1) / (2 major).
-      const int64_t num = minor * (2 * k + 1);
-      const int64_t den = 2 * major;
-      if (num % den == 0) continue;  // on a lattice line: not inside a cell
-      const int64_t q = num / den - ((num % den) < 0 ? 1 : 0);
-      const int64_t cm = dir > 0 ? om + k : om - k - 1;
-      const int64_t cn = on + q;
-      const bool blocked = steep ? grid.blocked(static_cast<int>(cn), static_cast<int>(cm))
-                                 : grid.blocked(static_cast<int>(cm), static_cast<int>(cn));
-      if (blocked) return true;
+// Some bit in [lo, hi] of a bit strip is set (of both strips, when q is given).
+inline bool anyBit(const uint64_t* p, const uint64_t* q, int64_t lo, int64_t hi) {
+  const auto wlo = static_cast<size_t>(lo >> 6);
+  const auto whi = static_cast<size_t>(hi >> 6);
+  auto word = [&](size_t w) { return q ? p[w] & q[w] : p[w]; };
+  const uint64_t first = ~uint64_t{0} << (lo & 63);
+  const uint64_t last = ~uint64_t{0} >> (63 - (hi & 63));
+  if (wlo == whi) return (word(wlo) & first & last) != 0;
+  if (word(wlo) & first) return true;
+  for (size_t w = wlo + 1; w < whi; ++w)
+    if (word(w)) return true;
+  return (word(whi) & last) != 0;
+}
+
+// An exact negative test for a segment between distinct lattice vertices: true only if
+// checkSegment rejects it. An axis-parallel segment is rejected where both cells beside it are
+// blocked. Otherwise, in the frame where the segment is x-major, it crosses the minor lines at
+// m_j = am + j * major / |minor| (j = 0 .. |minor|) and between m_j and m_{j+1} lies in one open
+// strip of cells, of which it meets cells floor(m_j) .. ceil(m_{j+1}) - 1: one word-level range
+// test per strip (a row of the grid, or a column if steep), on the interior of blocked cells.
+// The m_j are stepped exactly (quotient and remainder), strips alternately from both ends, as
+// most blocked segments are blocked near an end.
+bool provablyBlocked(const Grid& grid, const Vertex& a, const Vertex& b) {
+  if (a.y == b.y) {
+    const int64_t lo = std::min(a.x, b.x);
+    const int64_t hi = std::max(a.x, b.x) - 1;
+    return anyBit(grid.rowBits(a.y - 1), grid.rowBits(a.y), lo + 1, hi + 1);
+  }
+  if (a.x == b.x) {
+    const int64_t lo = std::min(a.y, b.y);
+    const int64_t hi = std::max(a.y, b.y) - 1;
+    return anyBit(grid.columnBits(a.x - 1), grid.columnBits(a.x), lo + 1, hi + 1);
+  }
+  int64_t am = a.x, an = a.y, bm = b.x, bn = b.y;
+  const bool steep = std::abs(b.y - a.y) > std::abs(b.x - a.x);
+  if (steep) {
+    std::swap(am, an);
+    std::swap(bm, bn);
+  }
+  if (bm < am) {
+    std::swap(am, bm);
+    std::swap(an, bn);
+  }
+  const int64_t major = bm - am;  // > 0
+  const int64_t minorAbs = std::abs(bn - an);
+  const int64_t step = bn > an ? 1 : -1;
+  const int64_t stepQ = major / minorAbs;
+  const int64_t stepR = major % minorAbs;
+  auto blocked = [&](int64_t j, int64_t lo, int64_t hi) {
+    if (lo > hi) return false;
+    const int64_t k = step > 0 ? an + j : an - j - 1;  // strip j: k < minor < k + 1
+    const uint64_t* bits =
+        steep ? grid.columnBits(static_cast<int>(k)) : grid.rowBits(static_cast<int>(k));
+    return anyBit(bits, nullptr, lo + 1, hi + 1);  // bit c + 1 is cell c
+  };
+  int64_t jf = 0, qf = 0, rf = 0;             // front cursor: m_jf = am + qf + rf / minorAbs
+  int64_t jb = minorAbs, qb = major, rb = 0;  // back cursor
+  while (jf < jb) {
+    {  // strip jf, from a's end
+      const int64_t lo = am + qf;
+      qf += stepQ;
+      rf += stepR;
+      if (rf >= minorAbs) {
+        rf -= minorAbs;
+        ++qf;
+      }
+      if (blocked(jf, lo, am + qf + (rf != 0) - 1)) return true;
+      ++jf;
+    }
+    if (jf >= jb) break;
+    {  // strip jb - 1, from b's end
+      const int64_t hi = am + qb + (rb != 0) - 1;
+      qb -= stepQ;
+      rb -= stepR;
+      if (rb < 0) {
+        rb += minorAbs;
+        --qb;
+      }
+      --jb;
+      if (blocked(jb, am + qb, hi)) return true;
     }
   }
   return false;
 }
 
 bool visible(const Grid& grid, const GraphVertex& a, const GraphVertex& b) {
-  if (a.isLattice && b.isLattice)
-    return !probeBlocked(grid, a.lattice, b.lattice) && lineOfSight(grid, a.lattice, b.lattice);
+  if (a.isLattice && b.isLattice) {
+    const Vertex& p = a.lattice;
+    const Vertex& q = b.lattice;
+    return !provablyBlocked(grid, p, q) && lineOfSight(grid, p, q);
+  }
   return lineOfSight(grid, a.pos, b.pos);
 }
 
