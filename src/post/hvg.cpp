@@ -124,9 +124,11 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path) {
 
   // Graph search: shortest path on the visibility graph, only up to the input's length.
   const double bound = r.inputLength * (1.0 + 1e-9) + 1e-9;
-  const detail::GraphSearch found = detail::searchGraph(grid, vertices, bound, pool, threshold);
+  const detail::GraphSearch found =
+      detail::searchGraph(grid, vertices, bound, pool, threshold, options_.shadowThreshold);
   r.stats.edgesTested = found.edgesTested;
   r.stats.edgesKept = found.edgesKept;
+  r.stats.edgesShadowed = found.shadowed;
   r.stats.expanded = found.expanded;
   r.stats.graphMicros = found.graphMicros;
   r.stats.searchMicros = found.searchMicros;

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <limits>
 #include <queue>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -144,6 +145,57 @@ struct HeapOrder {
 
 enum Decision : uint8_t { kSkip = 0, kBlocked = 1, kVisible = 2 };
 
+constexpr int32_t kBucketSide = 16;
+constexpr int32_t kRegionSide = 128;
+
+// A box of lattice points and what lies in it: graph vertices (a bucket) or buckets (a region).
+template <class Member>
+struct Boxed {
+  Vertex lo, hi;  // the box of the members
+  std::vector<Member> members;
+};
+using Bucket = Boxed<uint32_t>;
+using Region = Boxed<Bucket>;
+
+void grow(Vertex& lo, Vertex& hi, const Vertex& a, const Vertex& b) {
+  lo = {std::min(lo.x, a.x), std::min(lo.y, a.y)};
+  hi = {std::max(hi.x, b.x), std::max(hi.y, b.y)};
+}
+
+// The lattice vertices of V_HVG other than s and g in kBucketSide squares, the buckets in
+// kRegionSide squares.
+std::vector<Region> makeRegions(const std::vector<GraphVertex>& vertices) {
+  struct Keyed {
+    int32_t ry, rx, by, bx;
+    uint32_t vi;
+    bool operator<(const Keyed& o) const {
+      return std::tie(ry, rx, by, bx, vi) < std::tie(o.ry, o.rx, o.by, o.bx, o.vi);
+    }
+  };
+  std::vector<Keyed> keyed;
+  for (size_t i = 2; i < vertices.size(); ++i) {
+    const Vertex& v = vertices[i].lattice;
+    keyed.push_back({v.y / kRegionSide, v.x / kRegionSide, v.y / kBucketSide, v.x / kBucketSide,
+                     static_cast<uint32_t>(i)});
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<Region> regions;
+  for (size_t i = 0; i < keyed.size(); ++i) {
+    const Keyed& k = keyed[i];
+    const Vertex& v = vertices[k.vi].lattice;
+    const bool newRegion = i == 0 || k.ry != keyed[i - 1].ry || k.rx != keyed[i - 1].rx;
+    if (newRegion) regions.push_back({v, v, {}});
+    Region& r = regions.back();
+    if (newRegion || k.by != keyed[i - 1].by || k.bx != keyed[i - 1].bx)
+      r.members.push_back({v, v, {}});
+    Bucket& b = r.members.back();
+    grow(b.lo, b.hi, v, v);
+    grow(r.lo, r.hi, v, v);
+    b.members.push_back(k.vi);
+  }
+  return regions;
+}
+
 GraphVertex endpointVertex(const Point& p) {
   GraphVertex v;
   v.pos = p;
@@ -190,7 +242,7 @@ std::vector<GraphVertex> graphVertices(const Grid& grid, const Point& s, const P
 }
 
 GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
-                        ThreadPool* pool, size_t parallelThreshold) {
+                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold) {
   GraphSearch out;
   const size_t n = vertices.size();
   if (n < 2) return out;
@@ -219,11 +271,31 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     px[i] = vertices[i].pos.x;
     py[i] = vertices[i].pos.y;
   }
+  auto fullyClosed = [&](uint32_t vi) {
+    for (uint32_t st = base[vi]; st < base[vi + 1]; ++st)
+      if (!closed[st]) return false;
+    return true;
+  };
   // Candidate vertices in increasing index order; fully closed ones are dropped now and then.
   std::vector<uint32_t> alive;
   alive.reserve(n);
   for (size_t i = 1; i < n; ++i) alive.push_back(static_cast<uint32_t>(i));
   size_t closedSinceCompaction = 0;
+  // Large graphs: the lattice vertices (other than s and g) in square buckets, and the shadows
+  // around each expanded vertex, so that buckets hidden behind nearby blocked cells are not even
+  // iterated (docs/algorithm.md, "Shadows and buckets").
+  bool useShadows = n >= shadowThreshold;
+  // Shadows cost about as much per expansion as a hundred candidates; where they hide few
+  // (open maps) they are switched off after a trial. The choice depends on the input only.
+  constexpr size_t kTrialExpansions = 16;
+  constexpr size_t kMinSavedPerExpansion = 64;
+  size_t shadowExpansions = 0;
+  size_t shadowSaved = 0;
+  size_t closedVertices = 1;  // s
+  ShadowTable shadows;
+  std::vector<Region> regions = useShadows ? makeRegions(vertices) : std::vector<Region>{};
+  std::vector<uint32_t> chosen;
+  if (useShadows) chosen.reserve(n);
   std::vector<uint8_t> decision(n, kSkip);
   std::vector<double> newG(n, inf);
   std::vector<uint32_t> target(n, 0);
@@ -237,6 +309,8 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   const bool parallel = pool && pool->size() > 1 && n >= parallelThreshold;
   const size_t chunk = parallel ? (n + 4 * pool->size() - 1) / (4 * pool->size()) : n;
   std::vector<size_t> testedPerChunk((n + chunk - 1) / chunk, 0);
+  std::vector<size_t> shadowedPerChunk((n + chunk - 1) / chunk, 0);
+  constexpr int64_t kR = ShadowTable::kRadius;
 
   double graphMicros = 0.0;
   const auto searchStart = Clock::now();
@@ -245,6 +319,7 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     open.pop();
     if (closed[top.state] || top.g != gval[top.state]) continue;
     closed[top.state] = 1;
+    if (stateVertex[top.state] != 0 && fullyClosed(stateVertex[top.state])) ++closedVertices;
     if (top.state == goalState) break;
     ++out.expanded;
     const uint32_t uState = top.state;
@@ -257,25 +332,70 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     const double goalG = gval[goalState];
     const double limit = std::min(bound, goalG);
     const bool limitStrict = goalG <= bound;  // equal to the goal's g cannot improve it
+    const auto t0 = Clock::now();
 
-    if (++closedSinceCompaction * 8 > alive.size()) {
-      alive.erase(std::remove_if(alive.begin(), alive.end(),
-                                 [&](uint32_t vi) {
-                                   for (uint32_t st = base[vi]; st < base[vi + 1]; ++st)
-                                     if (!closed[st]) return false;
-                                   return true;
-                                 }),
-                  alive.end());
+    const bool inShadow = useShadows && u.isLattice;
+    const std::vector<uint32_t>* candidates = &alive;
+    if (inShadow) {
+      shadows.compute(grid, u.lattice);
+      chosen.clear();
+      if (!fullyClosed(1)) chosen.push_back(1);
+      // A box is skipped when all of it is at Chebyshev distance >= kRadius and hidden.
+      auto hidden = [&](const Vertex& lo, const Vertex& hi) {
+        const int64_t x0 = lo.x - u.lattice.x;
+        const int64_t y0 = lo.y - u.lattice.y;
+        const int64_t x1 = hi.x - u.lattice.x;
+        const int64_t y1 = hi.y - u.lattice.y;
+        return std::max(std::max(x0, -x1), std::max(y0, -y1)) >= kR &&
+               shadows.coversBox(x0, y0, x1, y1);
+      };
+      for (size_t ri = 0; ri < regions.size();) {
+        Region& region = regions[ri];
+        if (!hidden(region.lo, region.hi)) {
+          std::vector<Bucket>& bs = region.members;
+          for (size_t bi = 0; bi < bs.size();) {
+            Bucket& bk = bs[bi];
+            if (!hidden(bk.lo, bk.hi))
+              for (size_t k = 0; k < bk.members.size();) {
+                if (fullyClosed(bk.members[k])) {
+                  bk.members[k] = bk.members.back();
+                  bk.members.pop_back();
+                } else {
+                  chosen.push_back(bk.members[k++]);
+                }
+              }
+            if (bk.members.empty()) {
+              if (&bk != &bs.back()) bk = std::move(bs.back());
+              bs.pop_back();
+            } else {
+              ++bi;
+            }
+          }
+        }
+        if (region.members.empty()) {
+          if (&region != &regions.back()) region = std::move(regions.back());
+          regions.pop_back();
+        } else {
+          ++ri;
+        }
+      }
+      candidates = &chosen;
+      ++shadowExpansions;
+      shadowSaved += n - closedVertices - chosen.size();
+    } else if (++closedSinceCompaction * 8 > alive.size()) {
+      alive.erase(std::remove_if(alive.begin(), alive.end(), fullyClosed), alive.end());
       closedSinceCompaction = 0;
     }
-    const size_t m = alive.size();
+    const std::vector<uint32_t>& cand = *candidates;
+    const size_t m = cand.size();
 
     // Decide every candidate edge of u: reads shared state only, writes its own slots.
     auto evaluate = [&](size_t lo, size_t hi) {
       size_t tested = 0;
+      size_t hidden = 0;
       for (size_t k = lo; k < hi; ++k) {
         decision[k] = kSkip;
-        const size_t vi = alive[k];
+        const size_t vi = cand[k];
         if (vi == ui) continue;
         const double dx = px[vi] - ux;
         const double dy = py[vi] - uy;
@@ -293,25 +413,45 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
         const double ng = gu + std::sqrt(dx * dx + dy * dy);
         const double f = ng + h[vi];
         if (ng >= gval[vState] || f > limit || (limitStrict && f >= limit)) continue;
+        if (inShadow && v.isLattice) {
+          const int64_t ix = v.lattice.x - u.lattice.x;
+          const int64_t iy = v.lattice.y - u.lattice.y;
+          if (std::max(std::abs(ix), std::abs(iy)) >= kR && shadows.covers(ix, iy)) {
+            ++hidden;
+            continue;
+          }
+        }
         ++tested;
         newG[k] = ng;
         target[k] = vState;
         decision[k] = visible(grid, u, v) ? kVisible : kBlocked;
       }
       testedPerChunk[lo / chunk] += tested;
+      shadowedPerChunk[lo / chunk] += hidden;
     };
-    const auto t0 = Clock::now();
     if (parallel && m >= parallelThreshold)
       pool->parallelFor(0, m, chunk, evaluate);
     else
       evaluate(0, m);
     graphMicros += micros(t0, Clock::now());
+    if (inShadow) {
+      for (size_t& t : shadowedPerChunk) {
+        shadowSaved += t;
+        out.shadowed += t;
+        t = 0;
+      }
+      if (shadowExpansions == kTrialExpansions &&
+          shadowSaved < kMinSavedPerExpansion * kTrialExpansions) {
+        useShadows = false;
+        alive.erase(std::remove_if(alive.begin(), alive.end(), fullyClosed), alive.end());
+      }
+    }
 
     for (size_t k = 0; k < m; ++k) {
       if (decision[k] != kVisible) continue;
       ++out.edgesKept;
       const uint32_t vs = target[k];
-      const size_t vi = alive[k];
+      const size_t vi = cand[k];
       if (newG[k] < gval[vs]) {
         gval[vs] = newG[k];
         parent[vs] = uState;

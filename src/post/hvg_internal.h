@@ -86,11 +86,37 @@ std::vector<GraphVertex> graphVertices(const Grid& grid, const Point& s, const P
                                        const std::vector<Vertex>& pathCorners,
                                        const CornerFamilies& families);
 
+/// The shadows of the blocked cells within Chebyshev distance kRadius of a lattice vertex u, as
+/// a set of exact directions from u (the primitive directions with coordinates in
+/// [-kRadius, kRadius], sorted by angle, and the open arcs between them). A direction is covered
+/// when every segment from u in that direction to a lattice vertex at Chebyshev distance >=
+/// kRadius is rejected by checkSegment.
+class ShadowTable {
+ public:
+  static constexpr int kRadius = 8;
+  ShadowTable();
+  /// The shadows around u (call once per expansion).
+  void compute(const Grid& grid, const Vertex& u);
+  /// Direction (dx, dy) != 0 is covered.
+  bool covers(int64_t dx, int64_t dy) const;
+  /// Every direction towards the box [x0, x1] x [y0, y1] (relative to u, u outside it) is covered.
+  bool coversBox(int64_t x0, int64_t y0, int64_t x1, int64_t y1) const;
+
+  /// The directions and the extent of each cell, pair of cells and pinch of the block: the same
+  /// for every search, built once (immutable).
+  struct Directions;
+
+ private:
+  const Directions& dirs_;
+  std::vector<uint64_t> covered_;
+};
+
 struct GraphSearch {
   bool found = false;
   std::vector<size_t> vertexPath;  ///< indices into the vertices, s to g
   size_t edgesTested = 0;
   size_t edgesKept = 0;
+  size_t shadowed = 0;  ///< candidates rejected by the shadows, without a line-of-sight test
   size_t expanded = 0;
   double graphMicros = 0.0;   ///< candidate filtering and line-of-sight tests
   double searchMicros = 0.0;  ///< the rest of A*
@@ -99,7 +125,7 @@ struct GraphSearch {
 /// A* from vertex 0 to vertex 1 over the visibility graph of `vertices`, whose edges are found
 /// when a state is expanded; only paths no longer than `bound` are searched for.
 GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
-                        ThreadPool* pool, size_t parallelThreshold);
+                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold);
 
 /// Every visibility edge (i < j) allowed by the tangent and pinch rules, in (i, j) order.
 std::vector<std::pair<size_t, size_t>> allEdges(const Grid& grid,

@@ -22,6 +22,9 @@ struct HvgOptions {
   bool recordGraph = false;   ///< fill HvgResult::graph (for drawing and debugging)
   /// Inputs with fewer scan origins (or graph vertices) than this run on the calling thread.
   size_t parallelThreshold = 1024;
+  /// Graphs with at least this many vertices skip candidates hidden by nearby blocked cells
+  /// (exact: the same path and edges, fewer line-of-sight tests; docs/algorithm.md).
+  size_t shadowThreshold = 512;
 };
 
 struct HvgStats {
@@ -34,11 +37,14 @@ struct HvgStats {
   size_t graphVertices = 0;      ///< |V_HVG|
   size_t edgesTested = 0;        ///< line-of-sight tests made
   size_t edgesKept = 0;          ///< tests that found a visibility edge
-  size_t expanded = 0;           ///< A* states expanded
-  double scanMicros = 0.0;       ///< crossings, scans and V_HVG
-  double graphMicros = 0.0;      ///< edge candidates and line-of-sight tests (made during A*)
-  double searchMicros = 0.0;     ///< the rest of A*
-  double totalMicros = 0.0;      ///< the whole run, validation and fallback included
+  /// Candidate edges rejected without a line-of-sight test because the blocked cells near the
+  /// expanded vertex hide them (large graphs only; docs/algorithm.md, "Shadows and buckets").
+  size_t edgesShadowed = 0;
+  size_t expanded = 0;        ///< A* states expanded
+  double scanMicros = 0.0;    ///< crossings, scans and V_HVG
+  double graphMicros = 0.0;   ///< edge candidates and line-of-sight tests (made during A*)
+  double searchMicros = 0.0;  ///< the rest of A*
+  double totalMicros = 0.0;   ///< the whole run, validation and fallback included
   /// The graph's path would have been longer than the input (or no path was found): the input
   /// was returned unchanged.
   bool returnedInput = false;
