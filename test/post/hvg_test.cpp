@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <random>
 #include <string>
@@ -451,6 +452,61 @@ TEST(HvgProperty, LatticePathsTurningPointsAndThreads) {
   }
   EXPECT_GT(instances, 150U);
   EXPECT_GT(improved, instances / 2);
+}
+
+// The shadows and buckets only drop candidates that fail line of sight: with them (threshold 0)
+// the search makes the same edges and returns the same path as without, for 1, 2 and 8 threads,
+// with fewer line-of-sight tests.
+TEST(HvgProperty, ShadowsChangeOnlyTheTests) {
+  HvgOptions plainOptions = opts(1);
+  plainOptions.shadowThreshold = std::numeric_limits<size_t>::max();
+  HvgEngine plain(plainOptions);
+  std::vector<std::unique_ptr<HvgEngine>> shadowed;
+  for (unsigned threads : {1U, 2U, 8U}) {
+    HvgOptions o = opts(threads, 1);
+    o.shadowThreshold = 0;
+    shadowed.push_back(std::make_unique<HvgEngine>(o));
+  }
+  std::mt19937_64 rng(77);
+  size_t instances = 0;
+  size_t plainTests = 0;
+  size_t shadowTests = 0;
+  size_t hidden = 0;
+  for (int map = 0; map < 12; ++map) {
+    const int w = 40 + static_cast<int>(rng() % 60);
+    const int h = 40 + static_cast<int>(rng() % 60);
+    const Grid g = test::randomGrid(w, h, 0.05 + 0.03 * (map % 12), 900 + map);
+    for (int q = 0; q < 6; ++q) {
+      LatticePath lp = latticeDijkstra(g, randomFreeVertex(g, rng), randomFreeVertex(g, rng));
+      const LatticePath second =
+          lp.empty() ? LatticePath{} : latticeDijkstra(g, lp.back(), randomFreeVertex(g, rng));
+      if (lp.empty() || second.empty()) continue;
+      lp.insert(lp.end(), second.begin() + 1, second.end());
+      const Path p = toPath(lp);
+      if (!validatePath(g, p).valid()) continue;
+      const HvgResult r0 = plain.run(g, p);
+      checkResult(g, p, r0, "map " + std::to_string(map));
+      EXPECT_EQ(r0.stats.edgesShadowed, 0U);
+      const HvgResult r1 = shadowed[0]->run(g, p);
+      for (const auto& e : shadowed) {
+        const HvgResult r = e->run(g, p);
+        ASSERT_EQ(r.path.size(), r0.path.size());
+        for (size_t i = 0; i < r.path.size(); ++i) EXPECT_TRUE(sameBits(r.path[i], r0.path[i]));
+        EXPECT_EQ(r.stats.edgesKept, r0.stats.edgesKept);
+        EXPECT_EQ(r.stats.expanded, r0.stats.expanded);
+        EXPECT_LE(r.stats.edgesTested + r.stats.edgesShadowed, r0.stats.edgesTested);
+        EXPECT_EQ(r.stats.edgesTested, r1.stats.edgesTested);
+        EXPECT_EQ(r.stats.edgesShadowed, r1.stats.edgesShadowed);
+      }
+      plainTests += r0.stats.edgesTested;
+      shadowTests += r1.stats.edgesTested;
+      hidden += r1.stats.edgesShadowed;
+      ++instances;
+    }
+  }
+  EXPECT_GT(instances, 45U);
+  EXPECT_GT(hidden, 0U);
+  EXPECT_LT(shadowTests, plainTests);
 }
 
 TEST(HvgProperty, TautInputsAreReproducedByTheGraph) {
