@@ -35,7 +35,12 @@ struct PathCrossings {
   std::vector<Vertex> latticePoints;     ///< lattice points of the path, by (y, x)
 };
 
+/// The most crossings (with repeats, both families) a path may have: beyond, pathCrossings
+/// throws hvg::Error (see docs/algorithm.md, "Limits").
+constexpr uint64_t kMaxRawCrossings = 1000000000;
+
 /// Exact crossings of a polyline (finite points inside the map's closure) with the lattice lines.
+/// Throws hvg::Error if it meets them more than kMaxRawCrossings times.
 PathCrossings pathCrossings(const Path& path);
 
 /// Corners and pinches among the lattice points of the path, sorted by (y, x).

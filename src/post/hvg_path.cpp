@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <utility>
 
+#include "hvg/util/error.h"
 #include "hvg_internal.h"
 
 namespace hvg::detail {
@@ -22,6 +24,8 @@ struct FramePoint {
 };
 
 bool isInt(double x) { return std::floor(x) == x; }
+
+constexpr uint64_t kMaxSeenBits = uint64_t{1} << 30;  // 128 MB at most; 2000 x 2000: 1 MB
 
 int64_t pos2Of(double u) {
   const double f = std::floor(u);
@@ -72,13 +76,30 @@ double crossingAt(FramePoint a, FramePoint b, int64_t k, int64_t pos2) {
   return std::min(std::max(u, lo + 1e-9), lo + 1 - 1e-9);  // keep the decided interval
 }
 
-// Crossings with the lines of one family (horizontal = lines y = k).
+// Crossings with the lines of one family (horizontal = lines y = k). Repeats are dropped as they
+// are generated (a bit per (line, pos2) of the path's box) when that bitmap is at most
+// kMaxSeenBits, so memory grows with the distinct crossings, not with the path's length.
 std::vector<LineCrossing> crossings(const Path& path, bool horizontal) {
   std::vector<LineCrossing> out;
   auto frame = [&](const Point& p) {
     return horizontal ? FramePoint{p.x, p.y} : FramePoint{p.y, p.x};
   };
+  double uMax = 0.0;
+  double vMax = 0.0;
+  for (const Point& p : path) {
+    uMax = std::max(uMax, frame(p).u);
+    vMax = std::max(vMax, frame(p).v);
+  }
+  const auto width2 = static_cast<uint64_t>(2 * std::floor(uMax) + 2);  // pos2 in [0, width2)
+  const auto lines = static_cast<uint64_t>(std::floor(vMax) + 1);
+  const bool dedupe = lines * width2 <= kMaxSeenBits;
+  std::vector<uint64_t> seen(dedupe ? (lines * width2 + 63) / 64 : 0, 0);
   auto add = [&](int64_t line, int64_t pos2, double u) {
+    if (dedupe) {
+      const uint64_t bit = static_cast<uint64_t>(line) * width2 + static_cast<uint64_t>(pos2);
+      if ((seen[bit >> 6] >> (bit & 63)) & 1U) return;
+      seen[bit >> 6] |= uint64_t{1} << (bit & 63);
+    }
     out.push_back(
         {static_cast<int32_t>(line), pos2, toPlane(u, static_cast<double>(line), horizontal)});
   };
@@ -110,7 +131,24 @@ std::vector<LineCrossing> crossings(const Path& path, bool horizontal) {
 
 }  // namespace
 
+double rawCrossings(const Path& path) {
+  double n = static_cast<double>(path.size());
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Point& a = path[i - 1];
+    const Point& b = path[i];
+    n += std::abs(std::floor(b.x) - std::floor(a.x)) + std::abs(std::floor(b.y) - std::floor(a.y)) +
+         2;
+  }
+  return n;
+}
+
 PathCrossings pathCrossings(const Path& path) {
+  const double raw = rawCrossings(path);
+  if (raw > static_cast<double>(kMaxRawCrossings))
+    throw Error("HVG input: the path meets the lattice lines about " +
+                std::to_string(static_cast<uint64_t>(raw)) + " times (more than " +
+                std::to_string(kMaxRawCrossings) +
+                ", the engine's limit; shorten or simplify the path first)");
   PathCrossings pc;
   pc.horizontal = crossings(path, true);
   pc.vertical = crossings(path, false);

@@ -360,6 +360,37 @@ TEST(Hvg, ReturnsTheInputWhenItIsAlreadyShortest) {
   EXPECT_NEAR(r.length, r.inputLength, 1e-12);
 }
 
+// A long zig-zag repeats its crossings thousands of times: they are dropped as generated, so the
+// graph is that of the distinct crossings and the answer is the straight line.
+TEST(Hvg, RepeatedCrossingsAreDroppedAsGenerated) {
+  const Grid g(200, 200);
+  Path zig;
+  for (int i = 0; i <= 20000; ++i)
+    zig.push_back(i % 2 == 0 ? Point{10.0, 10.0 + i % 7} : Point{190.0, 150.0 - i % 5});
+  const HvgResult r = tautenPath(g, zig, opts(1));
+  EXPECT_FALSE(r.stats.returnedInput);
+  EXPECT_TRUE(validatePath(g, r.path).valid());
+  EXPECT_NEAR(r.length, std::hypot(zig.back().x - zig.front().x, zig.back().y - zig.front().y),
+              1e-9);
+  // At most one crossing per (line, position) of the path's box, each family.
+  EXPECT_LE(r.stats.scanOrigins, 2U * 201U * 401U);
+}
+
+TEST(Hvg, RefusesPathsWithTooManyCrossings) {
+  const Grid g(2000, 2000);
+  Path zig;
+  for (int i = 0; i <= 600001; ++i)  // ends at (2000, 2000)
+    zig.push_back(i % 2 == 0 ? Point{0.0, 0.0} : Point{2000.0, 2000.0});
+  HvgOptions o = opts(1);
+  o.validateInput = false;  // the check below is about the engine's own limit
+  try {
+    tautenPath(g, zig, o);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("engine's limit"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Hvg, RecordGraphIsConsistent) {
   const Grid g = test::randomGrid(30, 20, 0.25, 7);
   std::mt19937_64 rng(3);
