@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <queue>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -32,43 +34,97 @@ bool tangentAllows(const GraphVertex& v, int p) {
   return v.tangent == 0 || p == 0 || p == v.tangent;
 }
 
-// An exact negative test: samples the segment a-b at the middles of the first few columns (rows
-// for a steep segment) from each end; a sample strictly inside a blocked cell proves the segment
-// invalid. Most segments between far-apart vertices fail here, near one of their ends.
-bool probeBlocked(const Grid& grid, const Vertex& a, const Vertex& b) {
-  int64_t dx = b.x - a.x;
-  int64_t dy = b.y - a.y;
-  if (dx == 0 || dy == 0) return false;
-  const bool steep = std::abs(dy) > std::abs(dx);
-  if (steep) std::swap(dx, dy);  // frame: major axis first
-  const int64_t major = std::abs(dx);
-  const int64_t sMajor = dx > 0 ? 1 : -1;
-  constexpr int64_t kProbes = 3;
-  for (int end = 0; end < 2; ++end) {
-    const Vertex& o = end == 0 ? a : b;
-    const int64_t om = steep ? o.y : o.x;
-    const int64_t on = steep ? o.x : o.y;
-    const int64_t dir = end == 0 ? sMajor : -sMajor;
-    const int64_t minor = end == 0 ? dy : -dy;
-    for (int64_t k = 0; k < kProbes && k < major; ++k) {
-      // Minor coordinate at major offset k + 1/2 from o: on + minor * (2k + 1) / (2 major).
-      const int64_t num = minor * (2 * k + 1);
-      const int64_t den = 2 * major;
-      if (num % den == 0) continue;  // on a lattice line: not inside a cell
-      const int64_t q = num / den - ((num % den) < 0 ? 1 : 0);
-      const int64_t cm = dir > 0 ? om + k : om - k - 1;
-      const int64_t cn = on + q;
-      const bool blocked = steep ? grid.blocked(static_cast<int>(cn), static_cast<int>(cm))
-                                 : grid.blocked(static_cast<int>(cm), static_cast<int>(cn));
-      if (blocked) return true;
+// Some bit in [lo, hi] of a bit strip is set (of both strips, when q is given).
+inline bool anyBit(const uint64_t* p, const uint64_t* q, int64_t lo, int64_t hi) {
+  const auto wlo = static_cast<size_t>(lo >> 6);
+  const auto whi = static_cast<size_t>(hi >> 6);
+  auto word = [&](size_t w) { return q ? p[w] & q[w] : p[w]; };
+  const uint64_t first = ~uint64_t{0} << (lo & 63);
+  const uint64_t last = ~uint64_t{0} >> (63 - (hi & 63));
+  if (wlo == whi) return (word(wlo) & first & last) != 0;
+  if (word(wlo) & first) return true;
+  for (size_t w = wlo + 1; w < whi; ++w)
+    if (word(w)) return true;
+  return (word(whi) & last) != 0;
+}
+
+// An exact negative test for a segment between distinct lattice vertices: true only if
+// checkSegment rejects it. An axis-parallel segment is rejected where both cells beside it are
+// blocked. Otherwise, in the frame where the segment is x-major, it crosses the minor lines at
+// m_j = am + j * major / |minor| (j = 0 .. |minor|) and between m_j and m_{j+1} lies in one open
+// strip of cells, of which it meets cells floor(m_j) .. ceil(m_{j+1}) - 1: one word-level range
+// test per strip (a row of the grid, or a column if steep), on the interior of blocked cells.
+// The m_j are stepped exactly (quotient and remainder), strips alternately from both ends, as
+// most blocked segments are blocked near an end.
+bool provablyBlocked(const Grid& grid, const Vertex& a, const Vertex& b) {
+  if (a.y == b.y) {
+    const int64_t lo = std::min(a.x, b.x);
+    const int64_t hi = std::max(a.x, b.x) - 1;
+    return anyBit(grid.rowBits(a.y - 1), grid.rowBits(a.y), lo + 1, hi + 1);
+  }
+  if (a.x == b.x) {
+    const int64_t lo = std::min(a.y, b.y);
+    const int64_t hi = std::max(a.y, b.y) - 1;
+    return anyBit(grid.columnBits(a.x - 1), grid.columnBits(a.x), lo + 1, hi + 1);
+  }
+  int64_t am = a.x, an = a.y, bm = b.x, bn = b.y;
+  const bool steep = std::abs(b.y - a.y) > std::abs(b.x - a.x);
+  if (steep) {
+    std::swap(am, an);
+    std::swap(bm, bn);
+  }
+  if (bm < am) {
+    std::swap(am, bm);
+    std::swap(an, bn);
+  }
+  const int64_t major = bm - am;  // > 0
+  const int64_t minorAbs = std::abs(bn - an);
+  const int64_t step = bn > an ? 1 : -1;
+  const int64_t stepQ = major / minorAbs;
+  const int64_t stepR = major % minorAbs;
+  auto blocked = [&](int64_t j, int64_t lo, int64_t hi) {
+    if (lo > hi) return false;
+    const int64_t k = step > 0 ? an + j : an - j - 1;  // strip j: k < minor < k + 1
+    const uint64_t* bits =
+        steep ? grid.columnBits(static_cast<int>(k)) : grid.rowBits(static_cast<int>(k));
+    return anyBit(bits, nullptr, lo + 1, hi + 1);  // bit c + 1 is cell c
+  };
+  int64_t jf = 0, qf = 0, rf = 0;             // front cursor: m_jf = am + qf + rf / minorAbs
+  int64_t jb = minorAbs, qb = major, rb = 0;  // back cursor
+  while (jf < jb) {
+    {  // strip jf, from a's end
+      const int64_t lo = am + qf;
+      qf += stepQ;
+      rf += stepR;
+      if (rf >= minorAbs) {
+        rf -= minorAbs;
+        ++qf;
+      }
+      if (blocked(jf, lo, am + qf + (rf != 0) - 1)) return true;
+      ++jf;
+    }
+    if (jf >= jb) break;
+    {  // strip jb - 1, from b's end
+      const int64_t hi = am + qb + (rb != 0) - 1;
+      qb -= stepQ;
+      rb -= stepR;
+      if (rb < 0) {
+        rb += minorAbs;
+        --qb;
+      }
+      --jb;
+      if (blocked(jb, am + qb, hi)) return true;
     }
   }
   return false;
 }
 
 bool visible(const Grid& grid, const GraphVertex& a, const GraphVertex& b) {
-  if (a.isLattice && b.isLattice)
-    return !probeBlocked(grid, a.lattice, b.lattice) && lineOfSight(grid, a.lattice, b.lattice);
+  if (a.isLattice && b.isLattice) {
+    const Vertex& p = a.lattice;
+    const Vertex& q = b.lattice;
+    return !provablyBlocked(grid, p, q) && lineOfSight(grid, p, q);
+  }
   return lineOfSight(grid, a.pos, b.pos);
 }
 
@@ -89,10 +145,104 @@ struct HeapOrder {
 
 enum Decision : uint8_t { kSkip = 0, kBlocked = 1, kVisible = 2 };
 
+constexpr int32_t kBucketSide = 16;
+constexpr int32_t kRegionSide = 128;
+
+// A box of lattice points and what lies in it: graph vertices (a bucket) or buckets (a region).
+template <class Member>
+struct Boxed {
+  Vertex lo, hi;  // the box of the members
+  std::vector<Member> members;
+};
+using Bucket = Boxed<uint32_t>;
+using Region = Boxed<Bucket>;
+
+void grow(Vertex& lo, Vertex& hi, const Vertex& a, const Vertex& b) {
+  lo = {std::min(lo.x, a.x), std::min(lo.y, a.y)};
+  hi = {std::max(hi.x, b.x), std::max(hi.y, b.y)};
+}
+
+// The lattice vertices of V_HVG other than s and g in kBucketSide squares, the buckets in
+// kRegionSide squares.
+std::vector<Region> makeRegions(const std::vector<GraphVertex>& vertices) {
+  struct Keyed {
+    int32_t ry, rx, by, bx;
+    uint32_t vi;
+    bool operator<(const Keyed& o) const {
+      return std::tie(ry, rx, by, bx, vi) < std::tie(o.ry, o.rx, o.by, o.bx, o.vi);
+    }
+  };
+  std::vector<Keyed> keyed;
+  for (size_t i = 2; i < vertices.size(); ++i) {
+    const Vertex& v = vertices[i].lattice;
+    keyed.push_back({v.y / kRegionSide, v.x / kRegionSide, v.y / kBucketSide, v.x / kBucketSide,
+                     static_cast<uint32_t>(i)});
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<Region> regions;
+  for (size_t i = 0; i < keyed.size(); ++i) {
+    const Keyed& k = keyed[i];
+    const Vertex& v = vertices[k.vi].lattice;
+    const bool newRegion = i == 0 || k.ry != keyed[i - 1].ry || k.rx != keyed[i - 1].rx;
+    if (newRegion) regions.push_back({v, v, {}});
+    Region& r = regions.back();
+    if (newRegion || k.by != keyed[i - 1].by || k.bx != keyed[i - 1].bx)
+      r.members.push_back({v, v, {}});
+    Bucket& b = r.members.back();
+    grow(b.lo, b.hi, v, v);
+    grow(r.lo, r.hi, v, v);
+    b.members.push_back(k.vi);
+  }
+  return regions;
+}
+
+GraphVertex endpointVertex(const Point& p) {
+  GraphVertex v;
+  v.pos = p;
+  v.isLattice = isLattice(p);
+  if (v.isLattice) v.lattice = toVertex(p);
+  return v;
+}
+
+GraphVertex latticeVertex(const Grid& grid, const Vertex& at) {
+  GraphVertex v;
+  v.pos = toPoint(at);
+  v.lattice = at;
+  v.isLattice = true;
+  const uint8_t m = grid.vertexMask(at.x, at.y);
+  // Blocked cell NE or SW: the useful edge lines leave it on one side when dx * dy <= 0.
+  if (m == kCellNE || m == kCellSW || m == (kCellNE | kCellSW)) v.tangent = -1;
+  if (m == kCellNW || m == kCellSE || m == (kCellNW | kCellSE)) v.tangent = +1;
+  if (grid.isPinch(at.x, at.y)) v.pinchMask = m;
+  return v;
+}
+
 }  // namespace
 
+std::vector<GraphVertex> graphVertices(const Grid& grid, const Point& s, const Point& g,
+                                       const std::vector<Vertex>& pathCorners,
+                                       const CornerFamilies& families) {
+  std::vector<Vertex> both;
+  std::set_intersection(families.horizontal.begin(), families.horizontal.end(),
+                        families.vertical.begin(), families.vertical.end(),
+                        std::back_inserter(both));
+  std::vector<Vertex> inner;
+  std::set_union(pathCorners.begin(), pathCorners.end(), both.begin(), both.end(),
+                 std::back_inserter(inner));
+  std::vector<GraphVertex> vertices;
+  vertices.reserve(inner.size() + 2);
+  vertices.push_back(endpointVertex(s));
+  vertices.push_back(endpointVertex(g));
+  for (const Vertex& v : inner) {
+    const Point p = toPoint(v);
+    if (p == s || p == g) continue;
+    vertices.push_back(latticeVertex(grid, v));
+  }
+  return vertices;
+}
+
 GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
-                        ThreadPool* pool, size_t parallelThreshold) {
+                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold) {
   GraphSearch out;
   const size_t n = vertices.size();
   if (n < 2) return out;
@@ -121,11 +271,31 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     px[i] = vertices[i].pos.x;
     py[i] = vertices[i].pos.y;
   }
+  auto fullyClosed = [&](uint32_t vi) {
+    for (uint32_t st = base[vi]; st < base[vi + 1]; ++st)
+      if (!closed[st]) return false;
+    return true;
+  };
   // Candidate vertices in increasing index order; fully closed ones are dropped now and then.
   std::vector<uint32_t> alive;
   alive.reserve(n);
   for (size_t i = 1; i < n; ++i) alive.push_back(static_cast<uint32_t>(i));
   size_t closedSinceCompaction = 0;
+  // Large graphs: the lattice vertices (other than s and g) in square buckets, and the shadows
+  // around each expanded vertex, so that buckets hidden behind nearby blocked cells are not even
+  // iterated (docs/algorithm.md, "Shadows and buckets").
+  bool useShadows = n >= shadowThreshold;
+  // Shadows cost about as much per expansion as a hundred candidates; where they hide few
+  // (open maps) they are switched off after a trial. The choice depends on the input only.
+  constexpr size_t kTrialExpansions = 16;
+  constexpr size_t kMinSavedPerExpansion = 64;
+  size_t shadowExpansions = 0;
+  size_t shadowSaved = 0;
+  size_t closedVertices = 1;  // s
+  ShadowTable shadows;
+  std::vector<Region> regions = useShadows ? makeRegions(vertices) : std::vector<Region>{};
+  std::vector<uint32_t> chosen;
+  if (useShadows) chosen.reserve(n);
   std::vector<uint8_t> decision(n, kSkip);
   std::vector<double> newG(n, inf);
   std::vector<uint32_t> target(n, 0);
@@ -139,6 +309,8 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   const bool parallel = pool && pool->size() > 1 && n >= parallelThreshold;
   const size_t chunk = parallel ? (n + 4 * pool->size() - 1) / (4 * pool->size()) : n;
   std::vector<size_t> testedPerChunk((n + chunk - 1) / chunk, 0);
+  std::vector<size_t> shadowedPerChunk((n + chunk - 1) / chunk, 0);
+  constexpr int64_t kR = ShadowTable::kRadius;
 
   double graphMicros = 0.0;
   const auto searchStart = Clock::now();
@@ -147,6 +319,7 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     open.pop();
     if (closed[top.state] || top.g != gval[top.state]) continue;
     closed[top.state] = 1;
+    if (stateVertex[top.state] != 0 && fullyClosed(stateVertex[top.state])) ++closedVertices;
     if (top.state == goalState) break;
     ++out.expanded;
     const uint32_t uState = top.state;
@@ -159,25 +332,70 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     const double goalG = gval[goalState];
     const double limit = std::min(bound, goalG);
     const bool limitStrict = goalG <= bound;  // equal to the goal's g cannot improve it
+    const auto t0 = Clock::now();
 
-    if (++closedSinceCompaction * 8 > alive.size()) {
-      alive.erase(std::remove_if(alive.begin(), alive.end(),
-                                 [&](uint32_t vi) {
-                                   for (uint32_t st = base[vi]; st < base[vi + 1]; ++st)
-                                     if (!closed[st]) return false;
-                                   return true;
-                                 }),
-                  alive.end());
+    const bool inShadow = useShadows && u.isLattice;
+    const std::vector<uint32_t>* candidates = &alive;
+    if (inShadow) {
+      shadows.compute(grid, u.lattice);
+      chosen.clear();
+      if (!fullyClosed(1)) chosen.push_back(1);
+      // A box is skipped when all of it is at Chebyshev distance >= kRadius and hidden.
+      auto hidden = [&](const Vertex& lo, const Vertex& hi) {
+        const int64_t x0 = lo.x - u.lattice.x;
+        const int64_t y0 = lo.y - u.lattice.y;
+        const int64_t x1 = hi.x - u.lattice.x;
+        const int64_t y1 = hi.y - u.lattice.y;
+        return std::max(std::max(x0, -x1), std::max(y0, -y1)) >= kR &&
+               shadows.coversBox(x0, y0, x1, y1);
+      };
+      for (size_t ri = 0; ri < regions.size();) {
+        Region& region = regions[ri];
+        if (!hidden(region.lo, region.hi)) {
+          std::vector<Bucket>& bs = region.members;
+          for (size_t bi = 0; bi < bs.size();) {
+            Bucket& bk = bs[bi];
+            if (!hidden(bk.lo, bk.hi))
+              for (size_t k = 0; k < bk.members.size();) {
+                if (fullyClosed(bk.members[k])) {
+                  bk.members[k] = bk.members.back();
+                  bk.members.pop_back();
+                } else {
+                  chosen.push_back(bk.members[k++]);
+                }
+              }
+            if (bk.members.empty()) {
+              if (&bk != &bs.back()) bk = std::move(bs.back());
+              bs.pop_back();
+            } else {
+              ++bi;
+            }
+          }
+        }
+        if (region.members.empty()) {
+          if (&region != &regions.back()) region = std::move(regions.back());
+          regions.pop_back();
+        } else {
+          ++ri;
+        }
+      }
+      candidates = &chosen;
+      ++shadowExpansions;
+      shadowSaved += n - closedVertices - chosen.size();
+    } else if (++closedSinceCompaction * 8 > alive.size()) {
+      alive.erase(std::remove_if(alive.begin(), alive.end(), fullyClosed), alive.end());
       closedSinceCompaction = 0;
     }
-    const size_t m = alive.size();
+    const std::vector<uint32_t>& cand = *candidates;
+    const size_t m = cand.size();
 
     // Decide every candidate edge of u: reads shared state only, writes its own slots.
     auto evaluate = [&](size_t lo, size_t hi) {
       size_t tested = 0;
+      size_t hidden = 0;
       for (size_t k = lo; k < hi; ++k) {
         decision[k] = kSkip;
-        const size_t vi = alive[k];
+        const size_t vi = cand[k];
         if (vi == ui) continue;
         const double dx = px[vi] - ux;
         const double dy = py[vi] - uy;
@@ -195,25 +413,45 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
         const double ng = gu + std::sqrt(dx * dx + dy * dy);
         const double f = ng + h[vi];
         if (ng >= gval[vState] || f > limit || (limitStrict && f >= limit)) continue;
+        if (inShadow && v.isLattice) {
+          const int64_t ix = v.lattice.x - u.lattice.x;
+          const int64_t iy = v.lattice.y - u.lattice.y;
+          if (std::max(std::abs(ix), std::abs(iy)) >= kR && shadows.covers(ix, iy)) {
+            ++hidden;
+            continue;
+          }
+        }
         ++tested;
         newG[k] = ng;
         target[k] = vState;
         decision[k] = visible(grid, u, v) ? kVisible : kBlocked;
       }
       testedPerChunk[lo / chunk] += tested;
+      shadowedPerChunk[lo / chunk] += hidden;
     };
-    const auto t0 = Clock::now();
     if (parallel && m >= parallelThreshold)
       pool->parallelFor(0, m, chunk, evaluate);
     else
       evaluate(0, m);
     graphMicros += micros(t0, Clock::now());
+    if (inShadow) {
+      for (size_t& t : shadowedPerChunk) {
+        shadowSaved += t;
+        out.shadowed += t;
+        t = 0;
+      }
+      if (shadowExpansions == kTrialExpansions &&
+          shadowSaved < kMinSavedPerExpansion * kTrialExpansions) {
+        useShadows = false;
+        alive.erase(std::remove_if(alive.begin(), alive.end(), fullyClosed), alive.end());
+      }
+    }
 
     for (size_t k = 0; k < m; ++k) {
       if (decision[k] != kVisible) continue;
       ++out.edgesKept;
       const uint32_t vs = target[k];
-      const size_t vi = alive[k];
+      const size_t vi = cand[k];
       if (newG[k] < gval[vs]) {
         gval[vs] = newG[k];
         parent[vs] = uState;

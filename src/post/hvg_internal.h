@@ -35,8 +35,44 @@ struct PathCrossings {
   std::vector<Vertex> latticePoints;     ///< lattice points of the path, by (y, x)
 };
 
+/// The most crossings (with repeats, both families) a path may have: beyond, pathCrossings
+/// throws hvg::Error (see docs/algorithm.md, "Limits").
+constexpr uint64_t kMaxRawCrossings = 1000000000;
+
 /// Exact crossings of a polyline (finite points inside the map's closure) with the lattice lines.
+/// Throws hvg::Error if it meets them more than kMaxRawCrossings times.
 PathCrossings pathCrossings(const Path& path);
+
+/// Corners and pinches among the lattice points of the path, sorted by (y, x).
+std::vector<Vertex> pathCorners(const Grid& grid, const PathCrossings& crossings);
+
+/// One scan of Algorithm 1: from a lattice vertex next to a crossing, along the crossing's line.
+struct ScanOrigin {
+  Vertex from;  ///< the first lattice vertex the scan visits
+  int dir = 0;  ///< kE, kW (horizontal line) or kN, kS (vertical line)
+  bool stopAtFrom =
+      false;  ///< a corner at `from` stops the scan (the crossing is not a lattice point)
+  bool horizontal = false;  ///< its corner joins V_h (else V_v)
+  Point crossing;           ///< where the path meets the line (for pictures)
+};
+
+/// Two scans per crossing: slot 2 k backward and 2 k + 1 forward for the k-th crossing of the
+/// horizontal crossings followed by the vertical ones (the only slot <-> crossing mapping).
+std::vector<ScanOrigin> scanOrigins(const PathCrossings& crossings);
+
+/// Every scan, each into its own slot, spread over the pool when there are many.
+std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& origins,
+                               ThreadPool* pool, size_t parallelThreshold);
+
+/// V_h and V_v: the corners where the horizontal (vertical) scans stopped, plus the convex
+/// corners of the path itself (a scan walks past a corner at its origin), sorted, no repeats.
+struct CornerFamilies {
+  std::vector<Vertex> horizontal;
+  std::vector<Vertex> vertical;
+};
+CornerFamilies cornerFamilies(const Grid& grid, const std::vector<ScanOrigin>& origins,
+                              const std::vector<ScanStop>& stops,
+                              const std::vector<Vertex>& pathCorners);
 
 /// One vertex of the graph: s (index 0), g (index 1), then lattice vertices.
 struct GraphVertex {
@@ -49,11 +85,43 @@ struct GraphVertex {
   uint8_t pinchMask = 0;
 };
 
+/// V_HVG = {s, g} + the path's corners + (V_h n V_v): s and g first, then lattice vertices by
+/// (y, x) without repeats (a lattice s or g is not repeated).
+std::vector<GraphVertex> graphVertices(const Grid& grid, const Point& s, const Point& g,
+                                       const std::vector<Vertex>& pathCorners,
+                                       const CornerFamilies& families);
+
+/// The shadows of the blocked cells within Chebyshev distance kRadius of a lattice vertex u, as
+/// a set of exact directions from u (the primitive directions with coordinates in
+/// [-kRadius, kRadius], sorted by angle, and the open arcs between them). A direction is covered
+/// when every segment from u in that direction to a lattice vertex at Chebyshev distance >=
+/// kRadius is rejected by checkSegment.
+class ShadowTable {
+ public:
+  static constexpr int kRadius = 8;
+  ShadowTable();
+  /// The shadows around u (call once per expansion).
+  void compute(const Grid& grid, const Vertex& u);
+  /// Direction (dx, dy) != 0 is covered.
+  bool covers(int64_t dx, int64_t dy) const;
+  /// Every direction towards the box [x0, x1] x [y0, y1] (relative to u, u outside it) is covered.
+  bool coversBox(int64_t x0, int64_t y0, int64_t x1, int64_t y1) const;
+
+  /// The directions and the extent of each cell, pair of cells and pinch of the block: the same
+  /// for every search, built once (immutable).
+  struct Directions;
+
+ private:
+  const Directions& dirs_;
+  std::vector<uint64_t> covered_;
+};
+
 struct GraphSearch {
   bool found = false;
   std::vector<size_t> vertexPath;  ///< indices into the vertices, s to g
   size_t edgesTested = 0;
   size_t edgesKept = 0;
+  size_t shadowed = 0;  ///< candidates rejected by the shadows, without a line-of-sight test
   size_t expanded = 0;
   double graphMicros = 0.0;   ///< candidate filtering and line-of-sight tests
   double searchMicros = 0.0;  ///< the rest of A*
@@ -62,7 +130,7 @@ struct GraphSearch {
 /// A* from vertex 0 to vertex 1 over the visibility graph of `vertices`, whose edges are found
 /// when a state is expanded; only paths no longer than `bound` are searched for.
 GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
-                        ThreadPool* pool, size_t parallelThreshold);
+                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold);
 
 /// Every visibility edge (i < j) allowed by the tangent and pinch rules, in (i, j) order.
 std::vector<std::pair<size_t, size_t>> allEdges(const Grid& grid,

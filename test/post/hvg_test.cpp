@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <random>
 #include <string>
@@ -359,6 +360,37 @@ TEST(Hvg, ReturnsTheInputWhenItIsAlreadyShortest) {
   EXPECT_NEAR(r.length, r.inputLength, 1e-12);
 }
 
+// A long zig-zag repeats its crossings thousands of times: they are dropped as generated, so the
+// graph is that of the distinct crossings and the answer is the straight line.
+TEST(Hvg, RepeatedCrossingsAreDroppedAsGenerated) {
+  const Grid g(200, 200);
+  Path zig;
+  for (int i = 0; i <= 20000; ++i)
+    zig.push_back(i % 2 == 0 ? Point{10.0, 10.0 + i % 7} : Point{190.0, 150.0 - i % 5});
+  const HvgResult r = tautenPath(g, zig, opts(1));
+  EXPECT_FALSE(r.stats.returnedInput);
+  EXPECT_TRUE(validatePath(g, r.path).valid());
+  EXPECT_NEAR(r.length, std::hypot(zig.back().x - zig.front().x, zig.back().y - zig.front().y),
+              1e-9);
+  // At most one crossing per (line, position) of the path's box, each family.
+  EXPECT_LE(r.stats.scanOrigins, 2U * 201U * 401U);
+}
+
+TEST(Hvg, RefusesPathsWithTooManyCrossings) {
+  const Grid g(2000, 2000);
+  Path zig;
+  for (int i = 0; i <= 600001; ++i)  // ends at (2000, 2000)
+    zig.push_back(i % 2 == 0 ? Point{0.0, 0.0} : Point{2000.0, 2000.0});
+  HvgOptions o = opts(1);
+  o.validateInput = false;  // the check below is about the engine's own limit
+  try {
+    tautenPath(g, zig, o);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("engine's limit"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Hvg, RecordGraphIsConsistent) {
   const Grid g = test::randomGrid(30, 20, 0.25, 7);
   std::mt19937_64 rng(3);
@@ -451,6 +483,61 @@ TEST(HvgProperty, LatticePathsTurningPointsAndThreads) {
   }
   EXPECT_GT(instances, 150U);
   EXPECT_GT(improved, instances / 2);
+}
+
+// The shadows and buckets only drop candidates that fail line of sight: with them (threshold 0)
+// the search makes the same edges and returns the same path as without, for 1, 2 and 8 threads,
+// with fewer line-of-sight tests.
+TEST(HvgProperty, ShadowsChangeOnlyTheTests) {
+  HvgOptions plainOptions = opts(1);
+  plainOptions.shadowThreshold = std::numeric_limits<size_t>::max();
+  HvgEngine plain(plainOptions);
+  std::vector<std::unique_ptr<HvgEngine>> shadowed;
+  for (unsigned threads : {1U, 2U, 8U}) {
+    HvgOptions o = opts(threads, 1);
+    o.shadowThreshold = 0;
+    shadowed.push_back(std::make_unique<HvgEngine>(o));
+  }
+  std::mt19937_64 rng(77);
+  size_t instances = 0;
+  size_t plainTests = 0;
+  size_t shadowTests = 0;
+  size_t hidden = 0;
+  for (int map = 0; map < 12; ++map) {
+    const int w = 40 + static_cast<int>(rng() % 60);
+    const int h = 40 + static_cast<int>(rng() % 60);
+    const Grid g = test::randomGrid(w, h, 0.05 + 0.03 * (map % 12), 900 + map);
+    for (int q = 0; q < 6; ++q) {
+      LatticePath lp = latticeDijkstra(g, randomFreeVertex(g, rng), randomFreeVertex(g, rng));
+      const LatticePath second =
+          lp.empty() ? LatticePath{} : latticeDijkstra(g, lp.back(), randomFreeVertex(g, rng));
+      if (lp.empty() || second.empty()) continue;
+      lp.insert(lp.end(), second.begin() + 1, second.end());
+      const Path p = toPath(lp);
+      if (!validatePath(g, p).valid()) continue;
+      const HvgResult r0 = plain.run(g, p);
+      checkResult(g, p, r0, "map " + std::to_string(map));
+      EXPECT_EQ(r0.stats.edgesShadowed, 0U);
+      const HvgResult r1 = shadowed[0]->run(g, p);
+      for (const auto& e : shadowed) {
+        const HvgResult r = e->run(g, p);
+        ASSERT_EQ(r.path.size(), r0.path.size());
+        for (size_t i = 0; i < r.path.size(); ++i) EXPECT_TRUE(sameBits(r.path[i], r0.path[i]));
+        EXPECT_EQ(r.stats.edgesKept, r0.stats.edgesKept);
+        EXPECT_EQ(r.stats.expanded, r0.stats.expanded);
+        EXPECT_LE(r.stats.edgesTested + r.stats.edgesShadowed, r0.stats.edgesTested);
+        EXPECT_EQ(r.stats.edgesTested, r1.stats.edgesTested);
+        EXPECT_EQ(r.stats.edgesShadowed, r1.stats.edgesShadowed);
+      }
+      plainTests += r0.stats.edgesTested;
+      shadowTests += r1.stats.edgesTested;
+      hidden += r1.stats.edgesShadowed;
+      ++instances;
+    }
+  }
+  EXPECT_GT(instances, 45U);
+  EXPECT_GT(hidden, 0U);
+  EXPECT_LT(shadowTests, plainTests);
 }
 
 TEST(HvgProperty, TautInputsAreReproducedByTheGraph) {
