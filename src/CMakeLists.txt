@@ -26,6 +26,7 @@ set(HVG_POST_SOURCES
     post/hvg_graph.cpp
     post/hvg_path.cpp
     post/hvg_scan.cpp
+    post/hvg_shadow.cpp
     post/string_pull.cpp)
 set(HVG_UTIL_SOURCES
     util/thread_pool.cpp)
