@@ -161,6 +161,57 @@ int Grid::firstBlockedInColumn(int x, int y0, int y1) const {
   return found <= y1 ? found : y1 + 1;
 }
 
+uint64_t Grid::wordAtEdge(const uint64_t* bits, size_t words, int64_t i) {
+  if (i < 0) {
+    if (i <= -64) return ~uint64_t{0};
+    return (wordAt(bits, words, 0) << -i) | (~uint64_t{0} >> (64 + i));
+  }
+  const size_t w = static_cast<size_t>(i) >> 6;
+  const unsigned s = static_cast<unsigned>(i & 63);
+  const uint64_t lo = w < words ? bits[w] : ~uint64_t{0};
+  const uint64_t hi = w + 1 < words ? bits[w + 1] : ~uint64_t{0};
+  return (lo >> s) | ((hi << (63 - s)) << 1);
+}
+
+// The last k in [lo, hi] whose bit is set, or lo - 1; word(b) gives bits b .. b + 63.
+template <class WordOf>
+int Grid::lastSet(WordOf word, int lo, int hi) {
+  for (int64_t top = hi; top >= lo; top -= 64) {
+    const int64_t base = top - 63;
+    uint64_t w = word(static_cast<int>(base));
+    if (base < lo) w &= ~uint64_t{0} << (lo - base);
+    if (w) return static_cast<int>(base + 63 - __builtin_clzll(w));
+  }
+  return lo - 1;
+}
+
+// The first k in [lo, hi] whose bit is clear, or hi + 1.
+template <class WordOf>
+int Grid::firstClear(WordOf word, int lo, int hi) {
+  for (int64_t base = lo; base <= hi; base += 64) {
+    uint64_t w = ~word(static_cast<int>(base));
+    if (hi - base < 63) w &= ~uint64_t{0} >> (63 - (hi - base));
+    if (w) return static_cast<int>(base + __builtin_ctzll(w));
+  }
+  return hi + 1;
+}
+
+int Grid::lastBlockedInRow(int y, int x0, int x1) const {
+  return lastSet([&](int x) { return rowWord(y, x); }, x0, x1);
+}
+
+int Grid::lastBlockedInColumn(int x, int y0, int y1) const {
+  return lastSet([&](int y) { return columnWord(x, y); }, y0, y1);
+}
+
+int Grid::firstFreeInRow(int y, int x0, int x1) const {
+  return firstClear([&](int x) { return rowWord(y, x); }, x0, x1);
+}
+
+int Grid::firstFreeInColumn(int x, int y0, int y1) const {
+  return firstClear([&](int y) { return columnWord(x, y); }, y0, y1);
+}
+
 std::string Grid::toString() const {
   std::string s;
   s.reserve(static_cast<size_t>(width_ + 1) * static_cast<size_t>(height_));

@@ -5,7 +5,7 @@
 // passes through one. The rules and their derivation are in docs/baselines.md.
 #include "hvg/search/anya.h"
 
-#include "hvg/search/astar.h"
+#include "hvg/search/lattice.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,15 +3,14 @@
 #include <algorithm>
 
 #include "hvg/domain/lattice_moves.h"
+#include "hvg/search/lattice_search.h"
 #include "hvg/util/error.h"
 
 namespace hvg {
 
+using namespace search_detail;
+
 namespace {
-
-constexpr double kSqrt2 = 1.41421356237309504880;
-
-using search_detail::turnAllowed;
 
 // The cell a diagonal direction points into, as a VertexCell bit.
 constexpr uint8_t kDiagCell[8] = {0, kCellNE, 0, kCellNW, 0, kCellSW, 0, kCellSE};
@@ -29,39 +28,35 @@ inline uint8_t forcedDirs(uint8_t mask, int d) {
   return f;
 }
 
-// Bit k of A and B is the cell beside the lattice line before vertex k, bit k + 1 the cell after
-// it (A on one side, B on the other). Moving up, vertex v stops the scan if a side turns from
-// blocked to free (a forced neighbour) or both cells ahead are blocked (no move on). Returns the
-// first such v >= from; the blocked border guarantees one.
-int scanUp(const uint64_t* a, const uint64_t* b, size_t words, int from) {
-  size_t w = static_cast<size_t>(from) >> 6;
-  uint64_t keep = ~uint64_t{0} << (from & 63);
-  for (;; ++w, keep = ~uint64_t{0}) {
-    const uint64_t aw = a[w];
-    const uint64_t bw = b[w];
-    const uint64_t an = w + 1 < words ? a[w + 1] : ~uint64_t{0};
-    const uint64_t bn = w + 1 < words ? b[w + 1] : ~uint64_t{0};
-    const uint64_t a1 = (aw >> 1) | (an << 63);  // bit k: cell after vertex k
-    const uint64_t b1 = (bw >> 1) | (bn << 63);
-    const uint64_t stop = ((aw & ~a1) | (bw & ~b1) | (a1 & b1)) & keep;
-    if (stop) return static_cast<int>((w << 6) + static_cast<size_t>(__builtin_ctzll(stop)));
+// A straight ray along a lattice line, between two lines of cells A and B (a row or column of
+// cells each side). Vertex k has
+// cell k - 1 behind it and cell k ahead (moving up). Moving up, vertex k stops the ray if a side
+// turns from blocked to free (a forced neighbour) or both cells ahead are blocked (no move on).
+// Returns the first such k >= from; the blocked outside guarantees one. One read of cells
+// base - 1 .. base + 62 per line decides vertices base .. base + 62.
+constexpr uint64_t kLow63 = ~uint64_t{0} >> 1;
+
+int scanUp(const Grid::LineView& a, const Grid::LineView& b, int from) {
+  for (int base = from;; base += 63) {
+    const uint64_t a0 = a.word(base - 1);  // bit k: the cell behind vertex base + k
+    const uint64_t b0 = b.word(base - 1);
+    const uint64_t a1 = a0 >> 1;  // bit k: the cell ahead of it (k < 63)
+    const uint64_t b1 = b0 >> 1;
+    const uint64_t stop = ((a0 & ~a1) | (b0 & ~b1) | (a1 & b1)) & kLow63;
+    if (stop) return base + __builtin_ctzll(stop);
   }
 }
 
-// Moving down: the cell behind vertex k is bit k + 1, the cell ahead bit k. Returns the last
-// stopping v <= from.
-int scanDown(const uint64_t* a, const uint64_t* b, size_t words, int from) {
-  size_t w = static_cast<size_t>(from) >> 6;
-  uint64_t keep = ~uint64_t{0} >> (63 - (from & 63));
-  for (;; --w, keep = ~uint64_t{0}) {
-    const uint64_t aw = a[w];
-    const uint64_t bw = b[w];
-    const uint64_t an = w + 1 < words ? a[w + 1] : ~uint64_t{0};
-    const uint64_t bn = w + 1 < words ? b[w + 1] : ~uint64_t{0};
-    const uint64_t a1 = (aw >> 1) | (an << 63);
-    const uint64_t b1 = (bw >> 1) | (bn << 63);
-    const uint64_t stop = ((a1 & ~aw) | (b1 & ~bw) | (aw & bw)) & keep;
-    if (stop) return static_cast<int>((w << 6) + 63 - static_cast<size_t>(__builtin_clzll(stop)));
+// Moving down: the cell behind vertex k is cell k, the cell ahead cell k - 1. Returns the last
+// stopping k <= from.
+int scanDown(const Grid::LineView& a, const Grid::LineView& b, int from) {
+  for (int base = from - 62;; base -= 63) {
+    const uint64_t a0 = a.word(base - 1);  // bit k: the cell ahead of vertex base + k
+    const uint64_t b0 = b.word(base - 1);
+    const uint64_t a1 = a0 >> 1;  // bit k: the cell behind it (k < 63)
+    const uint64_t b1 = b0 >> 1;
+    const uint64_t stop = ((a1 & ~a0) | (b1 & ~b0) | (a0 & b0)) & kLow63;
+    if (stop) return base + 63 - __builtin_clzll(stop);
   }
 }
 
@@ -73,153 +68,34 @@ int directionOf(int dx, int dy) {
   return -1;
 }
 
-}  // namespace
+constexpr uint8_t kStartAll = kStartTag;
+constexpr uint8_t kStartWedge0 = kStartTag + 1;
+constexpr uint8_t kStartWedge1 = kStartTag + 2;
 
-JumpPointSearch::JumpPointSearch(const Grid& grid) : grid_(grid), tables_(grid) {
-  nodes_.resize(static_cast<size_t>(tables_.vertexCount()) + 1);
-}
+// JPS's successors (warthog's jps_expansion_policy): the jump points reached from a node by
+// the pruned set of moves; docs/search.md derives the rules for the corner lattice.
+class JpsExpansion {
+ public:
+  JpsExpansion(const Grid& grid, const LatticeTables& tables, StampedNodes<JpsCost>& nodes,
+               const Vertex& goal)
+      : grid_(grid), tables_(tables), nodes_(nodes), goal_(goal) {}
 
-void JumpPointSearch::nextGeneration() {
-  if (generation_ >= 0x7FFFFFFEU) {
-    for (Node& n : nodes_) n.stamp = 0;
-    generation_ = 0;
-  }
-  ++generation_;
-}
-
-JumpPointSearch::Jump JumpPointSearch::jumpStraight(int x, int y, int dir) const {
-  // The move from (x, y) in dir is allowed (checked by the caller).
-  Jump j;
-  int stop = 0;
-  switch (dir) {
-    case kE:
-      stop = scanUp(grid_.rowBits(y), grid_.rowBits(y - 1), grid_.rowWords(), x + 1);
-      if (goal_.y == y && goal_.x > x && goal_.x <= stop) stop = goal_.x;
-      j.x = stop;
-      j.y = y;
-      j.steps = stop - x;
-      break;
-    case kW:
-      stop = scanDown(grid_.rowBits(y), grid_.rowBits(y - 1), grid_.rowWords(), x - 1);
-      if (goal_.y == y && goal_.x < x && goal_.x >= stop) stop = goal_.x;
-      j.x = stop;
-      j.y = y;
-      j.steps = x - stop;
-      break;
-    case kN:
-      stop = scanUp(grid_.columnBits(x - 1), grid_.columnBits(x), grid_.columnWords(), y + 1);
-      if (goal_.x == x && goal_.y > y && goal_.y <= stop) stop = goal_.y;
-      j.x = x;
-      j.y = stop;
-      j.steps = stop - y;
-      break;
-    case kS:
-      stop = scanDown(grid_.columnBits(x - 1), grid_.columnBits(x), grid_.columnWords(), y - 1);
-      if (goal_.x == x && goal_.y < y && goal_.y >= stop) stop = goal_.y;
-      j.x = x;
-      j.y = stop;
-      j.steps = y - stop;
-      break;
-    default:
-      return j;
-  }
-  if (j.x == goal_.x && j.y == goal_.y) {
-    j.found = true;
-    return j;
-  }
-  // A stop with a forced neighbour is a jump point, unless it is a pinch: a straight line
-  // entering a pinch can leave it only backwards (docs/search.md), a dead end.
-  const uint8_t m = tables_.mask[tables_.index(j.x, j.y)];
-  j.found = !isPinchMask(m) && forcedDirs(m, dir) != 0;
-  return j;
-}
-
-JumpPointSearch::Jump JumpPointSearch::jumpDiagonal(int x, int y, int dir) const {
-  // The move from (x, y) in dir is allowed (checked by the caller).
-  const int dx = kDirX[dir];
-  const int dy = kDirY[dir];
-  const int horizontal = dx > 0 ? kE : kW;
-  const int vertical = dy > 0 ? kN : kS;
-  Jump j;
-  for (int steps = 1;; ++steps) {
-    x += dx;
-    y += dy;
-    if (x == goal_.x && y == goal_.y) return Jump{true, x, y, steps};
-    const uint32_t v = tables_.index(x, y);
-    const uint8_t m = tables_.mask[v];
-    // A diagonal entering a pinch can leave it only backwards: a dead end.
-    if (isPinchMask(m)) return j;
-    const uint8_t mv = tables_.moves[v];
-    if (((mv >> horizontal) & 1U) && jumpStraight(x, y, horizontal).found)
-      return Jump{true, x, y, steps};
-    if (((mv >> vertical) & 1U) && jumpStraight(x, y, vertical).found)
-      return Jump{true, x, y, steps};
-    if (!((mv >> dir) & 1U)) return j;
-  }
-}
-
-SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal) {
-  search_detail::checkEndpoint(grid_, start, "start", name());
-  search_detail::checkEndpoint(grid_, goal, "goal", name());
-  SearchResult result;
-  if (start == goal) {
-    result.found = true;
-    result.path = {start};
-    return result;
-  }
-  goal_ = goal;
-  nextGeneration();
-  const uint32_t open = 2 * generation_;
-  const uint32_t closed = open + 1;
-  const uint32_t vcount = tables_.vertexCount();
-  const uint32_t row = static_cast<uint32_t>(tables_.width + 1);
-  const auto before = [](const Entry& a, const Entry& b) {
-    const int c = compareOctileFiltered(a.f, b.f, {a.fs, a.fd}, {b.fs, b.fd});
-    if (c != 0) return c < 0;
-    const int cg = compareOctileFiltered(a.g, b.g, {a.gs, a.gd}, {b.gs, b.gd});
-    if (cg != 0) return cg > 0;
-    return a.node < b.node;
-  };
-  const auto cmp = [&before](const Entry& a, const Entry& b) { return before(b, a); };
-  heap_.clear();
-  const auto push = [&](uint32_t node, int32_t gs, int32_t gd, int x, int y) {
-    const OctileLength h = octileDistance(Vertex{x, y}, goal);
-    const int32_t fs = gs + static_cast<int32_t>(h.straight);
-    const int32_t fd = gd + static_cast<int32_t>(h.diagonal);
-    heap_.push_back(Entry{fs + fd * kSqrt2, gs + gd * kSqrt2, fs, fd, gs, gd, node});
-    std::push_heap(heap_.begin(), heap_.end(), cmp);
-    ++result.generated;
-  };
-
-  const uint32_t s = tables_.index(start.x, start.y);
-  if (isPinchMask(tables_.mask[s])) {
-    nodes_[s] = Node{0, 0, s, open, kStartWedge0};
-    nodes_[vcount] = Node{0, 0, vcount, open, kStartWedge1};
-    push(s, 0, 0, start.x, start.y);
-    push(vcount, 0, 0, start.x, start.y);
-  } else {
-    nodes_[s] = Node{0, 0, s, open, kStartAll};
-    push(s, 0, 0, start.x, start.y);
-  }
-
-  uint32_t goalNode = UINT32_MAX;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const Entry top = heap_.back();
-    heap_.pop_back();
-    Node& n = nodes_[top.node];
-    if (n.stamp == closed || n.gs != top.gs || n.gd != top.gd) continue;  // stale entry
-    n.stamp = closed;
-    ++result.expanded;
-    const uint32_t v = top.node == vcount ? s : top.node;
-    const int x = static_cast<int>(v % row);
-    const int y = static_cast<int>(v / row);
-    if (x == goal.x && y == goal.y) {
-      goalNode = top.node;
-      break;
+  template <class Relax>
+  void start(uint32_t s, Relax& relax) {
+    const int x = static_cast<int>(s % static_cast<uint32_t>(tables_.width + 1));
+    const int y = static_cast<int>(s / static_cast<uint32_t>(tables_.width + 1));
+    if (isPinchMask(tables_.mask[s])) {
+      relax(s, 0, 0, kStartWedge0, x, y, s);
+      const uint32_t second = tables_.node(s, 1);
+      relax(second, 0, 0, kStartWedge1, x, y, second);
+    } else {
+      relax(s, 0, 0, kStartAll, x, y, s);
     }
+  }
+
+  template <class Relax>
+  void expand(uint32_t node, uint32_t v, int x, int y, OctileCost g, uint8_t dir, Relax& relax) {
     const uint8_t m = tables_.mask[v];
-    const uint8_t dir = n.dir;
     uint8_t dirs = 0;
     if (dir >= kStartAll) {
       dirs = 0xFF;
@@ -238,22 +114,119 @@ SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal) {
       if (dir < kStartAll && !turnAllowed(m, dir, d)) continue;
       const Jump j = isDiagonal(d) ? jumpDiagonal(x, y, d) : jumpStraight(x, y, d);
       if (!j.found) continue;
-      const uint32_t id = tables_.index(j.x, j.y);
-      Node& nb = nodes_[id];
-      const int32_t gs = top.gs + (isDiagonal(d) ? 0 : j.steps);
-      const int32_t gd = top.gd + (isDiagonal(d) ? j.steps : 0);
-      if (nb.stamp == closed) continue;
-      if (nb.stamp == open && compareOctile({gs, gd}, {nb.gs, nb.gd}) >= 0) continue;
-      nb = Node{gs, gd, top.node, open, static_cast<uint8_t>(d)};
-      push(id, gs, gd, j.x, j.y);
+      relax(tables_.index(j.x, j.y), g.gs + (isDiagonal(d) ? 0 : j.steps),
+            g.gd + (isDiagonal(d) ? j.steps : 0), static_cast<uint8_t>(d), j.x, j.y, node);
     }
   }
+
+  void setParent(uint32_t node, uint32_t parent) { nodes_[node].parent = parent; }
+
+ private:
+  // A jump from a vertex: where it stopped (a jump point or the goal) and after how many moves.
+  struct Jump {
+    bool found = false;
+    int x = 0;
+    int y = 0;
+    int steps = 0;
+  };
+
+  Jump jumpStraight(int x, int y, int dir) const {
+    // The move from (x, y) in dir is allowed (checked by the caller). Along a vertex row the
+    // lines of cells beside the ray are rows y (A) and y - 1 (B); along a column, columns x - 1
+    // (A) and x (B).
+    Jump j;
+    int stop = 0;
+    switch (dir) {
+      case kE:
+        stop = scanUp(grid_.row(y), grid_.row(y - 1), x + 1);
+        if (goal_.y == y && goal_.x > x && goal_.x <= stop) stop = goal_.x;
+        j = Jump{false, stop, y, stop - x};
+        break;
+      case kW:
+        stop = scanDown(grid_.row(y), grid_.row(y - 1), x - 1);
+        if (goal_.y == y && goal_.x < x && goal_.x >= stop) stop = goal_.x;
+        j = Jump{false, stop, y, x - stop};
+        break;
+      case kN:
+        stop = scanUp(grid_.column(x - 1), grid_.column(x), y + 1);
+        if (goal_.x == x && goal_.y > y && goal_.y <= stop) stop = goal_.y;
+        j = Jump{false, x, stop, stop - y};
+        break;
+      case kS:
+        stop = scanDown(grid_.column(x - 1), grid_.column(x), y - 1);
+        if (goal_.x == x && goal_.y < y && goal_.y >= stop) stop = goal_.y;
+        j = Jump{false, x, stop, y - stop};
+        break;
+      default:
+        return j;
+    }
+    if (j.x == goal_.x && j.y == goal_.y) {
+      j.found = true;
+      return j;
+    }
+    // A stop with a forced neighbour is a jump point, unless it is a pinch: a straight line
+    // entering a pinch can leave it only backwards (docs/search.md), a dead end.
+    const uint8_t m = tables_.mask[tables_.index(j.x, j.y)];
+    j.found = !isPinchMask(m) && forcedDirs(m, dir) != 0;
+    return j;
+  }
+
+  Jump jumpDiagonal(int x, int y, int dir) const {
+    // The move from (x, y) in dir is allowed (checked by the caller).
+    const int dx = kDirX[dir];
+    const int dy = kDirY[dir];
+    const int horizontal = dx > 0 ? kE : kW;
+    const int vertical = dy > 0 ? kN : kS;
+    Jump j;
+    for (int steps = 1;; ++steps) {
+      x += dx;
+      y += dy;
+      if (x == goal_.x && y == goal_.y) return Jump{true, x, y, steps};
+      const uint32_t v = tables_.index(x, y);
+      const uint8_t m = tables_.mask[v];
+      // A diagonal entering a pinch can leave it only backwards: a dead end.
+      if (isPinchMask(m)) return j;
+      const uint8_t mv = tables_.moves[v];
+      if (((mv >> horizontal) & 1U) && jumpStraight(x, y, horizontal).found)
+        return Jump{true, x, y, steps};
+      if (((mv >> vertical) & 1U) && jumpStraight(x, y, vertical).found)
+        return Jump{true, x, y, steps};
+      if (!((mv >> dir) & 1U)) return j;
+    }
+  }
+
+  const Grid& grid_;
+  const LatticeTables& tables_;
+  StampedNodes<JpsCost>& nodes_;
+  Vertex goal_;
+};
+
+}  // namespace
+
+JumpPointSearch::JumpPointSearch(const Grid& grid) : grid_(grid), tables_(grid) {
+  nodes_.resize(tables_.nodeCount());
+}
+
+SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal) {
+  checkEndpoint(grid_, start, "start", name());
+  checkEndpoint(grid_, goal, "goal", name());
+  if (tables_.refresh(grid_)) nodes_.resize(tables_.nodeCount());
+  SearchResult result;
+  if (start == goal) {
+    result.found = true;
+    result.path = {start};
+    return result;
+  }
+  JpsExpansion expansion(grid_, tables_, nodes_, goal);
+  const uint32_t goalNode =
+      runLatticeSearch(expansion, tables_, nodes_, open_, start, goal, 1.0, result);
   if (goalNode == UINT32_MAX) return result;
 
   // Jump points, goal to start, then every vertex between them.
+  const uint32_t row = static_cast<uint32_t>(tables_.width + 1);
   std::vector<Vertex> jumps;
   for (uint32_t id = goalNode;; id = nodes_[id].parent) {
-    const uint32_t v = id == vcount ? s : id;
+    const uint32_t v = tables_.vertexOf(id);
     jumps.push_back(Vertex{static_cast<int32_t>(v % row), static_cast<int32_t>(v / row)});
     if (nodes_[id].parent == id) break;
   }
@@ -271,7 +244,7 @@ SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal) {
       throw Error("jps: internal error: jump points are not on one lattice line");
     for (int k = 1; k <= steps; ++k) result.path.push_back(Vertex{a.x + k * dx, a.y + k * dy});
   }
-  const Node& g = nodes_[goalNode];
+  const JpsCost& g = nodes_[goalNode];
   result.length = OctileLength{g.gs, g.gd}.value();
   return result;
 }

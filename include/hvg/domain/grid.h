@@ -80,6 +80,40 @@ class Grid {
   /// First blocked cell y' >= y0 in column x (y' <= y1), or y1 + 1 if none.
   int firstBlockedInColumn(int x, int y0, int y1) const;
 
+  /// The word view of one line of cells (a row or a column): word(c) holds cells c .. c + 63 of
+  /// the line, bit k = cell c + k, 1 = blocked; cells outside the map (any c, or a line outside)
+  /// read blocked. Scanners use this (and the run queries below) instead of the raw bits.
+  class LineView {
+   public:
+    uint64_t word(int c) const {
+      return bits_ ? wordAt(bits_, words_, static_cast<int64_t>(c) + 1) : ~uint64_t{0};
+    }
+
+   private:
+    friend class Grid;
+    LineView(const uint64_t* bits, size_t words) : bits_(bits), words_(words) {}
+    const uint64_t* bits_;  // nullptr: a line outside the map
+    size_t words_;
+  };
+  /// Row y of cells (cells (c, y)).
+  LineView row(int y) const { return {y < 0 || y >= height_ ? nullptr : rowBits(y), rowWords_}; }
+  /// Column x of cells (cells (x, c)).
+  LineView column(int x) const {
+    return {x < 0 || x >= width_ ? nullptr : columnBits(x), colWords_};
+  }
+  /// Cells (x .. x + 63, y) as one word: row(y).word(x).
+  uint64_t rowWord(int y, int x) const { return row(y).word(x); }
+  /// Cells (x, y .. y + 63) as one word: column(x).word(y).
+  uint64_t columnWord(int x, int y) const { return column(x).word(y); }
+  /// Last blocked cell x' <= x1 in row y with x' >= x0, or x0 - 1 if none (outside is blocked).
+  int lastBlockedInRow(int y, int x0, int x1) const;
+  /// Last blocked cell y' <= y1 in column x with y' >= y0, or y0 - 1 if none.
+  int lastBlockedInColumn(int x, int y0, int y1) const;
+  /// First free cell x' >= x0 in row y with x' <= x1, or x1 + 1 if none.
+  int firstFreeInRow(int y, int x0, int x1) const;
+  /// First free cell y' >= y0 in column x with y' <= y1, or y1 + 1 if none.
+  int firstFreeInColumn(int x, int y0, int y1) const;
+
   /// Row-major bits: row y (-1..H) is rowWords() words; bit (x + 1) is cell (x, y).
   const uint64_t* rowBits(int y) const { return &rows_[static_cast<size_t>(y + 1) * rowWords_]; }
   size_t rowWords() const { return rowWords_; }
@@ -91,6 +125,18 @@ class Grid {
   std::string toString() const;
 
  private:
+  // Bits i .. i + 63 of a bit row of `words` words; bits before 0 or past the end read 1.
+  static uint64_t wordAt(const uint64_t* bits, size_t words, int64_t i) {
+    const size_t w = static_cast<size_t>(i) >> 6;
+    const unsigned s = static_cast<unsigned>(i & 63);
+    if (i >= 0 && w + 1 < words) return (bits[w] >> s) | ((bits[w + 1] << (63 - s)) << 1);
+    return wordAtEdge(bits, words, i);
+  }
+  static uint64_t wordAtEdge(const uint64_t* bits, size_t words, int64_t i);
+  template <class WordOf>
+  static int lastSet(WordOf word, int lo, int hi);
+  template <class WordOf>
+  static int firstClear(WordOf word, int lo, int hi);
   static bool anyInRange(const uint64_t* bits, size_t lo, size_t hi);
   static size_t firstInRange(const uint64_t* bits, size_t lo, size_t hi);
 

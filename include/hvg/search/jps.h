@@ -1,8 +1,9 @@
 // Jump Point Search derived for the corner lattice (vertices, not cells): straight moves are
 // blocked only when both cells beside the edge are blocked, diagonal moves need the crossed cell
 // free, and a pinch must be left in the wedge it was entered by. The pruning and forced-neighbour
-// rules and their derivation are in docs/search.md. Straight jumps scan the grid's bit rows and
-// columns a 64-bit word at a time. No preprocessing.
+// rules and their derivation are in docs/search.md. Straight jumps scan the grid 64 cells at a
+// time (Grid::rowWord, Grid::columnWord). No preprocessing. The search is runLatticeSearch with
+// the JpsExpansion policy (jump points as successors).
 #pragma once
 
 #include <cstdint>
@@ -10,14 +11,26 @@
 
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
-#include "hvg/search/astar.h"
 #include "hvg/search/grid_search.h"
+#include "hvg/search/lattice.h"
+#include "hvg/search/node_memory.h"
+#include "hvg/search/open_list.h"
 
 namespace hvg {
 
+namespace search_detail {
+/// A jump point's cost and the jump point it was reached from.
+struct JpsCost {
+  int32_t gs;
+  int32_t gd;
+  uint32_t parent;
+};
+}  // namespace search_detail
+
 /// Optimal octile paths (the same lengths as AStar with weight 1), found by expanding jump points
 /// only. The returned path lists every lattice vertex, start to goal (each step one allowed move).
-/// expanded and generated count jump points. The grid must outlive the search and not change.
+/// expanded and generated count jump points. The grid must outlive the search; edits to it are
+/// noticed at the next query.
 class JumpPointSearch : public GridSearch {
  public:
   /// Throws hvg::Error if the grid is too large to index.
@@ -27,43 +40,10 @@ class JumpPointSearch : public GridSearch {
   const char* name() const override { return "jps"; }
 
  private:
-  struct Node {
-    int32_t gs = 0;
-    int32_t gd = 0;
-    uint32_t parent = 0;
-    uint32_t stamp = 0;  // 2 * generation (open) or 2 * generation + 1 (closed)
-    uint8_t dir = 0;     // direction the node was entered by; kStartAll / kStartWedge0/1 at start
-  };
-  struct Entry {
-    double f;
-    double g;
-    int32_t fs;
-    int32_t fd;
-    int32_t gs;
-    int32_t gd;
-    uint32_t node;
-  };
-  /// A jump from a vertex: where it stopped (a jump point or the goal) and after how many moves.
-  struct Jump {
-    bool found = false;
-    int x = 0;
-    int y = 0;
-    int steps = 0;
-  };
-  static constexpr uint8_t kStartAll = 8;
-  static constexpr uint8_t kStartWedge0 = 9;
-  static constexpr uint8_t kStartWedge1 = 10;
-
-  Jump jumpStraight(int x, int y, int dir) const;
-  Jump jumpDiagonal(int x, int y, int dir) const;
-  void nextGeneration();
-
   const Grid& grid_;
   search_detail::LatticeTables tables_;
-  std::vector<Node> nodes_;  // node v per vertex, node V for the start's second pinch wedge
-  std::vector<Entry> heap_;
-  uint32_t generation_ = 0;
-  Vertex goal_;
+  search_detail::StampedNodes<search_detail::JpsCost> nodes_;
+  search_detail::OpenList<search_detail::OctileEntry> open_;
 };
 
 }  // namespace hvg

@@ -9,11 +9,15 @@
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
 #include "hvg/search/grid_search.h"
+#include "hvg/search/lattice.h"
+#include "hvg/search/node_memory.h"
+#include "hvg/search/open_list.h"
 
 namespace hvg {
 
 /// Shared machinery of Theta* and Lazy Theta*: states (vertex, wedge) with a pinch vertex being
-/// two states, memory sized once per grid and reused through generation counters.
+/// two states (numbered as LatticeTables numbers nodes), the shared stamped node memory and open
+/// list, and the integer lattice line of sight. Edits to the grid are noticed at the next query.
 class AnyAngleLatticeSearch : public GridSearch {
  public:
   SearchResult search(const Vertex& start, const Vertex& goal) override;
@@ -24,35 +28,24 @@ class AnyAngleLatticeSearch : public GridSearch {
 
  private:
   struct State {
-    double g = 0.0;
-    uint32_t parent = 0;  // a state index
-    uint32_t stamp = 0;   // 2 * generation (open) or 2 * generation + 1 (closed)
-  };
-  struct Entry {
-    double f;
     double g;
-    uint32_t state;
+    uint32_t parent;  // a state index
   };
-  static bool before(const Entry& a, const Entry& b);
-  void push(uint32_t state, double f, double g);
-  Entry pop();
 
-  uint32_t stateOf(int x, int y, int wedge) const;
+  uint32_t stateOf(uint32_t vertex, int wedge) const { return tables_.node(vertex, wedge); }
   Vertex vertexOf(uint32_t state) const;
-  int wedgeOf(uint32_t state) const { return state >= vertexCount_ ? 1 : 0; }
   // The path may leave state s's vertex in direction (dx, dy) (pinch wedge rule; the start is
   // free).
   bool mayLeave(uint32_t s, int dx, int dy) const;
   // The wedge of vertex v entered from direction (fromX, fromY) (a vector pointing back).
-  int wedgeEntered(const Vertex& v, int64_t fromX, int64_t fromY) const;
+  int wedgeEntered(uint32_t v, int fromX, int fromY) const;
 
   const Grid& grid_;
   bool lazy_;
-  uint32_t vertexCount_ = 0;
+  search_detail::LatticeTables tables_;
   uint32_t start_ = 0;
-  std::vector<State> states_;
-  std::vector<Entry> heap_;
-  uint32_t generation_ = 0;
+  search_detail::StampedNodes<State> states_;
+  search_detail::OpenList<search_detail::RealEntry> open_;
 };
 
 /// Theta*: when a state is generated, its parent is its expanding state's parent if that sees

@@ -1,0 +1,127 @@
+// The one search loop of A*, weighted A* and JPS (warthog-core style): the open list, the stamped
+// node memory and the lattice tables are shared types; what differs is the expansion policy, a
+// template parameter so that the inner loop stays inlined. See docs/search.md.
+#pragma once
+
+#include <cstdint>
+
+#include "hvg/domain/lattice_moves.h"
+#include "hvg/search/grid_search.h"
+#include "hvg/search/lattice.h"
+#include "hvg/search/node_memory.h"
+#include "hvg/search/open_list.h"
+
+namespace hvg::search_detail {
+
+/// A node's cost so far, as exact octile counts.
+struct OctileCost {
+  int32_t gs;  ///< straight moves
+  int32_t gd;  ///< diagonal moves
+};
+using LatticeNodes = StampedNodes<OctileCost>;
+
+/// Tag of a start node (the direction a node was entered by is 0..7).
+constexpr uint8_t kStartTag = 8;
+
+/// Runs A* on the nodes (Payload has the int32 fields gs and gd) the expansion policy generates:
+/// pops the best open node, skips stale entries, closes it, stops at the goal vertex, and lets the
+/// policy offer successors.
+///
+/// Expansion provides
+///   template <class Relax> void start(uint32_t v, Relax& relax);   // the start node(s)
+///   template <class Relax> void expand(uint32_t node, uint32_t v, int x, int y, OctileCost g,
+///                                      uint8_t tag, Relax& relax);
+///   void setParent(uint32_t node, uint32_t parent);
+/// and calls relax(node, gs, gd, tag, x, y, parent) for each successor (x, y) of node: the
+/// successor is opened (or improved) if it is not closed and strictly shorter than before.
+/// Returns the goal's node, or UINT32_MAX if the goal is unreachable.
+template <class Entry, class Expansion, class Payload>
+uint32_t runLatticeSearch(Expansion& expansion, const LatticeTables& tables,
+                          StampedNodes<Payload>& nodes, OpenList<Entry>& open, const Vertex& start,
+                          const Vertex& goal, double weight, SearchResult& result) {
+  nodes.nextQuery();
+  open.clear();
+  const uint32_t row = static_cast<uint32_t>(tables.width + 1);
+  auto relax = [&](uint32_t id, int32_t gs, int32_t gd, uint8_t tag, int x, int y,
+                   uint32_t parent) {
+    if (nodes.isClosed(id)) return;
+    if (nodes.isOpen(id) && compareOctile({gs, gd}, {nodes[id].gs, nodes[id].gd}) >= 0) return;
+    Payload& p = nodes[id];
+    p.gs = gs;
+    p.gd = gd;
+    nodes.setOpen(id, tag);
+    expansion.setParent(id, parent);
+    open.push(Entry::make(gs, gd, octileDistance(Vertex{x, y}, goal), weight, id));
+    ++result.generated;
+  };
+  expansion.start(tables.index(start.x, start.y), relax);
+  while (!open.empty()) {
+    const Entry top = open.pop();
+    const OctileCost g{nodes[top.node].gs, nodes[top.node].gd};
+    if (nodes.isClosed(top.node) || g.gs != top.gs || g.gd != top.gd) continue;  // stale entry
+    nodes.setClosed(top.node);
+    ++result.expanded;
+    const uint32_t v = tables.vertexOf(top.node);
+    const int x = static_cast<int>(v % row);
+    const int y = static_cast<int>(v / row);
+    if (x == goal.x && y == goal.y) return top.node;
+    expansion.expand(top.node, v, x, y, g, nodes.tag(top.node), relax);
+  }
+  return UINT32_MAX;
+}
+
+/// A*'s successors: every allowed move of the node's wedge that keeps the pinch-wedge rule. The
+/// parent is implied by the tag (the direction the node was entered by), so it is not stored.
+struct LatticeExpansion {
+  const LatticeTables& tables;
+  int64_t offset[8];
+
+  explicit LatticeExpansion(const LatticeTables& t) : tables(t) {
+    const int64_t row = t.width + 1;
+    for (int d = 0; d < 8; ++d) offset[d] = kDirX[d] + kDirY[d] * row;
+  }
+
+  template <class Relax>
+  void start(uint32_t s, Relax& relax) {
+    const int x = static_cast<int>(s % static_cast<uint32_t>(tables.width + 1));
+    const int y = static_cast<int>(s / static_cast<uint32_t>(tables.width + 1));
+    const int wedges = isPinchMask(tables.mask[s]) ? 2 : 1;
+    for (int w = 0; w < wedges; ++w) {
+      const uint32_t id = tables.node(s, w);
+      relax(id, 0, 0, kStartTag, x, y, id);
+    }
+  }
+
+  template <class Relax>
+  void expand(uint32_t node, uint32_t v, int x, int y, OctileCost g, uint8_t tag, Relax& relax) {
+    const uint8_t m = tables.mask[v];
+    const bool pinch = isPinchMask(m);
+    const int wedge = tables.wedgeOf(node);
+    const uint8_t moves = tables.moves[v];
+    for (int d = 0; d < 8; ++d) {
+      if (!(moves & (1U << d))) continue;
+      if (pinch) {
+        if (pinchWedge(m, kDirX[d], kDirY[d]) != wedge) continue;
+        if (tag != kStartTag && !turnAllowed(m, tag, d)) continue;
+      }
+      const uint32_t u = v + static_cast<uint32_t>(offset[d]);
+      const uint8_t um = tables.mask[u];
+      const uint32_t id = isPinchMask(um) && arrivalWedge(um, d) == 1 ? tables.node(u, 1) : u;
+      const int32_t diagonal = d & 1;
+      relax(id, g.gs + 1 - diagonal, g.gd + diagonal, static_cast<uint8_t>(d), x + kDirX[d],
+            y + kDirY[d], node);
+    }
+  }
+
+  void setParent(uint32_t, uint32_t) {}
+
+  /// The node a path through `node` came from (node must not be a start node).
+  uint32_t parentOf(uint32_t node, uint8_t tag) const {
+    const uint32_t v = tables.vertexOf(node);
+    const uint32_t pv = v - static_cast<uint32_t>(offset[tag]);
+    const uint8_t pm = tables.mask[pv];
+    return isPinchMask(pm) && pinchWedge(pm, kDirX[tag], kDirY[tag]) == 1 ? tables.node(pv, 1) : pv;
+  }
+};
+
+}  // namespace hvg::search_detail

@@ -1,0 +1,99 @@
+// The open list of every search: a 4-ary min-heap with lazy deletion (an improved node is pushed
+// again; its stale entries are skipped by the caller when popped). One ordering rule for all
+// entry types: smaller f first, then larger g, then the smaller node index.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "hvg/search/lattice.h"
+
+namespace hvg::search_detail {
+
+/// A* (weight 1) and JPS: f = g + h and g as exact octile counts, f also as a double to compare
+/// fast (compareOctileFiltered).
+struct OctileEntry {
+  double f;
+  double g;
+  int32_t fs;
+  int32_t fd;
+  int32_t gs;
+  int32_t gd;
+  uint32_t node;
+
+  static OctileEntry make(int32_t gs, int32_t gd, const OctileLength& h, double /*weight*/,
+                          uint32_t node) {
+    const int32_t fs = gs + static_cast<int32_t>(h.straight);
+    const int32_t fd = gd + static_cast<int32_t>(h.diagonal);
+    return {fs + fd * kSqrt2, gs + gd * kSqrt2, fs, fd, gs, gd, node};
+  }
+  static bool before(const OctileEntry& a, const OctileEntry& b) {
+    // Equal counts are the common tie (octile f is constant along many paths): test them first;
+    // different counts never compare equal (sqrt2 is irrational).
+    if (a.fs != b.fs || a.fd != b.fd)
+      return compareOctileFiltered(a.f, b.f, {a.fs, a.fd}, {b.fs, b.fd}) < 0;
+    if (a.gs != b.gs || a.gd != b.gd)
+      return compareOctileFiltered(a.g, b.g, {a.gs, a.gd}, {b.gs, b.gd}) > 0;
+    return a.node < b.node;
+  }
+};
+
+/// Weighted A*: f = g + weight * h as a double (its order is a heuristic choice), g exact.
+struct WeightedEntry {
+  double f;
+  int32_t gs;
+  int32_t gd;
+  uint32_t node;
+
+  static WeightedEntry make(int32_t gs, int32_t gd, const OctileLength& h, double weight,
+                            uint32_t node) {
+    return {gs + gd * kSqrt2 + weight * h.value(), gs, gd, node};
+  }
+  static bool before(const WeightedEntry& a, const WeightedEntry& b) {
+    if (a.f != b.f) return a.f < b.f;
+    if (a.gs != b.gs || a.gd != b.gd)
+      return compareOctileFiltered(a.gs + a.gd * kSqrt2, b.gs + b.gd * kSqrt2, {a.gs, a.gd},
+                                   {b.gs, b.gd}) > 0;
+    return a.node < b.node;
+  }
+};
+
+/// Theta*, Lazy Theta* and ANYA: Euclidean f and g as doubles.
+struct RealEntry {
+  double f;
+  double g;
+  uint32_t node;
+
+  static bool before(const RealEntry& a, const RealEntry& b) {
+    if (a.f != b.f) return a.f < b.f;
+    if (a.g != b.g) return a.g > b.g;
+    return a.node < b.node;
+  }
+};
+
+template <class Entry>
+class OpenList {
+ public:
+  bool empty() const { return heap_.empty(); }
+  size_t size() const { return heap_.size(); }
+  void clear() { heap_.clear(); }
+
+  void push(const Entry& e) {
+    heap_.push_back(e);
+    std::push_heap(heap_.begin(), heap_.end(),
+                   [](const Entry& x, const Entry& y) { return Entry::before(y, x); });
+  }
+  Entry pop() {
+    std::pop_heap(heap_.begin(), heap_.end(),
+                  [](const Entry& x, const Entry& y) { return Entry::before(y, x); });
+    const Entry top = heap_.back();
+    heap_.pop_back();
+    return top;
+  }
+
+ private:
+  std::vector<Entry> heap_;
+};
+
+}  // namespace hvg::search_detail

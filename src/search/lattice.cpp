@@ -1,0 +1,223 @@
+#include "hvg/search/lattice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "hvg/domain/lattice_moves.h"
+#include "hvg/util/error.h"
+
+namespace hvg {
+
+double OctileLength::value() const {
+  return static_cast<double>(straight) + static_cast<double>(diagonal) * search_detail::kSqrt2;
+}
+
+int compareOctile(const OctileLength& a, const OctileLength& b) {
+  const int64_t ds = a.straight - b.straight;
+  const int64_t dd = a.diagonal - b.diagonal;
+  // The sign of ds + dd * sqrt2; sqrt2 is irrational, so it is zero only if both are.
+  if (dd == 0) return (ds > 0) - (ds < 0);
+  if (ds == 0) return (dd > 0) - (dd < 0);
+  if ((ds > 0) == (dd > 0)) return ds > 0 ? 1 : -1;
+  const uint64_t s2 =
+      static_cast<uint64_t>(ds < 0 ? -ds : ds) * static_cast<uint64_t>(ds < 0 ? -ds : ds);
+  const uint64_t d = static_cast<uint64_t>(dd < 0 ? -dd : dd);
+  const uint64_t d2 = 2 * d * d;
+  // ds and dd have opposite signs: the one with the larger square decides.
+  if (ds > 0) return s2 > d2 ? 1 : -1;
+  return d2 > s2 ? 1 : -1;
+}
+
+OctileLength octileDistance(const Vertex& a, const Vertex& b) {
+  const int64_t dx = std::abs(static_cast<int64_t>(b.x) - a.x);
+  const int64_t dy = std::abs(static_cast<int64_t>(b.y) - a.y);
+  const int64_t lo = std::min(dx, dy);
+  return {std::max(dx, dy) - lo, lo};
+}
+
+namespace search_detail {
+
+namespace {
+
+// canMove from the four cells around a vertex: a diagonal needs the cell it crosses free, a
+// straight move one of the two cells beside its edge.
+uint8_t movesOf(uint8_t mask) {
+  const bool sw = !(mask & kCellSW), se = !(mask & kCellSE), nw = !(mask & kCellNW),
+             ne = !(mask & kCellNE);
+  const bool allowed[8] = {ne || se, ne, nw || ne, nw, nw || sw, sw, sw || se, se};
+  uint8_t m = 0;
+  for (int d = 0; d < 8; ++d)
+    if (allowed[d]) m = static_cast<uint8_t>(m | (1U << d));
+  return m;
+}
+
+}  // namespace
+
+LatticeTables::LatticeTables(const Grid& grid) { build(grid); }
+
+bool LatticeTables::refresh(const Grid& grid) {
+  if (grid.revision() == revision && grid.width() == width && grid.height() == height) return false;
+  build(grid);
+  return true;
+}
+
+void LatticeTables::build(const Grid& grid) {
+  width = grid.width();
+  height = grid.height();
+  revision = grid.revision();
+  // Nodes (at most two per vertex) and move counts below 2^31 keep every index and exact
+  // comparison safe.
+  const uint64_t vertices = static_cast<uint64_t>(width + 1) * static_cast<uint64_t>(height + 1);
+  if (vertices > (uint64_t{1} << 29))
+    throw Error("grid search: the " + std::to_string(width) + " x " + std::to_string(height) +
+                " grid has more than 2^29 lattice vertices");
+  mask.assign(vertices, 0);
+  moves.assign(vertices, 0);
+  pinchBits_.assign((vertices + 63) / 64, 0);
+  pinchRank_.assign(pinchBits_.size(), 0);
+  pinchVertex_.clear();
+  for (int y = 0; y <= height; ++y)
+    for (int x = 0; x <= width; ++x) {
+      const uint32_t i = index(x, y);
+      const uint8_t m = grid.vertexMask(x, y);
+      mask[i] = m;
+      moves[i] = movesOf(m);
+      if (isPinchMask(m)) {
+        pinchBits_[i >> 6] |= uint64_t{1} << (i & 63);
+        pinchVertex_.push_back(i);
+      }
+    }
+  uint32_t rank = 0;
+  for (size_t b = 0; b < pinchBits_.size(); ++b) {
+    pinchRank_[b] = rank;
+    rank += static_cast<uint32_t>(__builtin_popcountll(pinchBits_[b]));
+  }
+}
+
+bool turnAllowed(uint8_t mask, int arrived, int leave) {
+  if (!isPinchMask(mask)) return true;
+  const int back = opposite(arrived);
+  return pinchWedge(mask, kDirX[back], kDirY[back]) == pinchWedge(mask, kDirX[leave], kDirY[leave]);
+}
+
+int arrivalWedge(uint8_t mask, int arrived) {
+  const int back = opposite(arrived);
+  return pinchWedge(mask, kDirX[back], kDirY[back]);
+}
+
+namespace {
+
+// The segment in a frame where it is x-major: frame cell (c, r) is cell c of line r, a row of
+// the grid, or a column when the frame is transposed (steep segments).
+template <bool kTransposed>
+struct Frame {
+  const Grid& grid;
+  Grid::LineView line(int r) const { return kTransposed ? grid.column(r) : grid.row(r); }
+  bool blocked(int c, int r) const { return kTransposed ? grid.blocked(r, c) : grid.blocked(c, r); }
+  // Any blocked cell c0 .. c1 (c0 <= c1) of line r.
+  bool anyBlocked(int r, int c0, int c1) const {
+    const Grid::LineView l = line(r);
+    for (;; c0 += 64) {
+      const uint64_t w = l.word(c0);
+      if (c1 - c0 <= 63) return (w & (~uint64_t{0} >> (63 - (c1 - c0)))) != 0;
+      if (w) return true;
+    }
+  }
+};
+
+constexpr uint64_t kLow63 = ~uint64_t{0} >> 1;
+
+// Along lattice line y from x = a to x = b (a < b): invalid where both cells beside an edge are
+// blocked, or at an inner vertex where the blocked cells of both sides meet (a pinch or a wall
+// end against a wall end).
+template <bool kTransposed>
+bool alongLine(const Frame<kTransposed>& f, int y, int a, int b) {
+  const Grid::LineView up = f.line(y);
+  const Grid::LineView down = f.line(y - 1);
+  for (int base = a; base < b; base += 63) {
+    const uint64_t u0 = up.word(base - 1);  // bit k: the cell before vertex base + k
+    const uint64_t d0 = down.word(base - 1);
+    const uint64_t u1 = u0 >> 1;  // bit k: the cell after it (the edge base + k -> base + k + 1)
+    const uint64_t d1 = d0 >> 1;
+    uint64_t bad = (u1 & d1) | ((u0 | u1) & (d0 | d1) & (base == a ? ~uint64_t{1} : ~uint64_t{0}));
+    bad &= kLow63;
+    if (b - base < 63) bad &= (uint64_t{1} << (b - base)) - 1;  // edges base .. b - 1
+    if (bad) return false;
+  }
+  return true;
+}
+
+// ax, ay -> bx, by with 0 < |by - ay| <= |bx - ax|, in frame coordinates. The segment crosses
+// the strips of cells between consecutive lines one by one; in each it meets a run of cells,
+// tested a word at a time, and between strips it may pass through a lattice vertex, where the
+// two cells it does not enter must not both be blocked.
+template <bool kTransposed>
+bool acrossLines(const Frame<kTransposed>& f, int ax, int ay, int bx, int by) {
+  if (bx < ax) {
+    std::swap(ax, bx);
+    std::swap(ay, by);
+  }
+  const int dx = bx - ax;
+  const int s = by > ay ? 1 : -1;
+  const int dy = s * (by - ay);
+  const int step = dx / dy;
+  const int stepRem = dx % dy;
+  // Strip j (0 <= j < dy) is crossed from x = ax + j*dx/dy to ax + (j+1)*dx/dy: p, rem are the
+  // floor and remainder of j*dx/dy.
+  int p = 0;
+  int rem = 0;
+  for (int j = 0; j < dy; ++j) {
+    int p1 = p + step;
+    int rem1 = rem + stepRem;
+    if (rem1 >= dy) {
+      rem1 -= dy;
+      ++p1;
+    }
+    const int r = s > 0 ? ay + j : ay - 1 - j;
+    const int last = rem1 == 0 ? p1 - 1 : p1;
+    if (f.anyBlocked(r, ax + p, ax + last)) return false;
+    if (rem1 == 0 && j + 1 < dy) {  // through the lattice vertex (x, y)
+      const int x = ax + p1;
+      const int y = ay + s * (j + 1);
+      const bool pinched = s > 0 ? f.blocked(x - 1, y) && f.blocked(x, y - 1)
+                                 : f.blocked(x - 1, y - 1) && f.blocked(x, y);
+      if (pinched) return false;
+    }
+    p = p1;
+    rem = rem1;
+  }
+  return true;
+}
+
+template <bool kTransposed>
+bool walkLattice(const Grid& grid, int ax, int ay, int bx, int by) {
+  const Frame<kTransposed> f{grid};
+  if (ay == by) return alongLine(f, ay, std::min(ax, bx), std::max(ax, bx));
+  return acrossLines(f, ax, ay, bx, by);
+}
+
+}  // namespace
+
+bool latticeLineOfSight(const Grid& grid, const Vertex& a, const Vertex& b) {
+  if (a == b) return true;
+  if (!grid.contains(a) || !grid.contains(b)) return false;
+  const int dx = std::abs(b.x - a.x);
+  const int dy = std::abs(b.y - a.y);
+  if (dy > dx) return walkLattice<true>(grid, a.y, a.x, b.y, b.x);
+  return walkLattice<false>(grid, a.x, a.y, b.x, b.y);
+}
+
+void checkEndpoint(const Grid& grid, const Vertex& v, const char* which, const char* searchName) {
+  const std::string where = "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ")";
+  if (!grid.contains(v))
+    throw Error(std::string(searchName) + ": " + which + " " + where + " is outside the map's " +
+                "lattice [0, " + std::to_string(grid.width()) + "] x [0, " +
+                std::to_string(grid.height()) + "]");
+  if (grid.vertexMask(v.x, v.y) == (kCellSW | kCellSE | kCellNW | kCellNE))
+    throw Error(std::string(searchName) + ": " + which + " " + where + " touches no free cell");
+}
+
+}  // namespace search_detail
+}  // namespace hvg
