@@ -5,16 +5,16 @@
 // passes through one. The rules and their derivation are in docs/baselines.md.
 #include "hvg/search/anya.h"
 
-#include "hvg/search/lattice.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "hvg/search/theta_star.h"
+#include "hvg/search/lattice.h"
 #include "hvg/util/error.h"
 
 namespace hvg {
+
+using search_detail::RealEntry;
 
 namespace {
 
@@ -35,47 +35,19 @@ int64_t floorDiv(int64_t a, int64_t b) {  // b > 0
 }
 int64_t ceilDiv(int64_t a, int64_t b) { return -floorDiv(-a, b); }
 
-// Free-cell runs of one row of cells, word at a time.
+// Free-cell runs of one row of cells, read through the grid's word view.
 struct Rows {
-  const Grid& g;
-  bool rowOutside(int cy) const { return cy < 0 || cy >= g.height(); }
+  const Grid& grid;
+  bool rowOutside(int cy) const { return cy < 0 || cy >= grid.height(); }
   // Smallest x' >= x with cell (x', cy) blocked (x <= W).
-  int nextBlocked(int cy, int x) const {
-    if (rowOutside(cy) || x < 0) return x;
-    return g.firstBlockedInRow(cy, x, g.width());
-  }
-  // Largest x' <= x with cell (x', cy) blocked (x >= -1).
-  int prevBlocked(int cy, int x) const {
-    if (rowOutside(cy) || x >= g.width()) return x;
-    const uint64_t* bits = g.rowBits(cy);
-    size_t i = static_cast<size_t>(x + 1);
-    size_t w = i >> 6;
-    uint64_t word = bits[w] & (i % 64 == 63 ? ~uint64_t{0} : ((uint64_t{1} << ((i & 63) + 1)) - 1));
-    while (word == 0) word = bits[--w];  // bit 0 (cell -1) is always set
-    return static_cast<int>((w << 6) + 63 - static_cast<size_t>(__builtin_clzll(word))) - 1;
-  }
+  int nextBlocked(int cy, int x) const { return grid.firstBlockedInRow(cy, x, grid.width()); }
+  // Largest x' <= x with cell (x', cy) blocked (x >= -1; cell -1 is outside, so blocked).
+  int prevBlocked(int cy, int x) const { return grid.lastBlockedInRow(cy, -1, x); }
   // Smallest x' >= x with cell (x', cy) free, or W if none below W.
   int nextFree(int cy, int x) const {
-    if (rowOutside(cy)) return g.width();
-    if (x < 0) x = 0;
-    if (x >= g.width()) return g.width();
-    const uint64_t* bits = g.rowBits(cy);
-    const size_t last = static_cast<size_t>(g.width());  // bit of cell W - 1
-    size_t i = static_cast<size_t>(x + 1);
-    size_t w = i >> 6;
-    uint64_t word = ~bits[w] & (~uint64_t{0} << (i & 63));
-    while (true) {
-      if (word) {
-        const size_t b = (w << 6) + static_cast<size_t>(__builtin_ctzll(word));
-        return b > last ? g.width() : static_cast<int>(b) - 1;
-      }
-      if ((w << 6) + 63 >= last) return g.width();
-      word = ~bits[++w];
-    }
+    return grid.firstFreeInRow(cy, std::max(x, 0), grid.width() - 1);
   }
 };
-
-bool convex(const Grid& g, int x, int y) { return g.isConvexCorner(x, y); }
 
 }  // namespace
 
@@ -84,8 +56,7 @@ Anya::Anya(const Grid& grid) : grid_(grid) {
       static_cast<uint64_t>(grid.width() + 1) * static_cast<uint64_t>(grid.height() + 1);
   if (v >= (uint64_t{1} << 31))
     throw Error("the grid is too large for ANYA (more than 2^31 vertices)");
-  bestG_.assign(static_cast<size_t>(v), 0.0);
-  stamp_.assign(static_cast<size_t>(v), 0);
+  roots_.resize(static_cast<size_t>(v));
 }
 
 double Anya::heuristic(const Node& n) const {
@@ -107,13 +78,7 @@ double Anya::heuristic(const Node& n) const {
 void Anya::pushNode(const Node& n, double h) {
   nodes_.push_back(n);
   const uint32_t i = static_cast<uint32_t>(nodes_.size() - 1);
-  heap_.push_back({n.g + h, n.g, i});
-  auto later = [](const Entry& a, const Entry& b) {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.node > b.node;
-  };
-  std::push_heap(heap_.begin(), heap_.end(), later);
+  open_.push({n.g + h, n.g, i});
   ++generated_;
 }
 
@@ -123,9 +88,9 @@ bool Anya::acceptRoot(const Vertex& c, double g) {
   // the non-taut continuations of one arrival are strictly beaten elsewhere (docs/baselines.md).
   const size_t i =
       static_cast<size_t>(c.y) * static_cast<size_t>(grid_.width() + 1) + static_cast<size_t>(c.x);
-  if (stamp_[i] != generation_ || g < bestG_[i] - kEps) {
-    stamp_[i] = generation_;
-    bestG_[i] = g;
+  if (!roots_.isSeen(static_cast<uint32_t>(i)) || g < roots_[static_cast<uint32_t>(i)] - kEps) {
+    roots_.setOpen(static_cast<uint32_t>(i), 0);
+    roots_[static_cast<uint32_t>(i)] = g;
     return true;
   }
   return false;
@@ -219,7 +184,7 @@ void Anya::expandFlat(uint32_t m) {
   const Node n = nodes_[m];
   const int step = n.xlo >= n.root.x ? 1 : -1;
   for (int x = n.xlo; x <= n.xhi; ++x) {
-    if (x == n.root.x || !convex(grid_, x, n.row)) continue;
+    if (x == n.root.x || !grid_.isConvexCorner(x, n.row)) continue;
     turnFromFlatCorner(m, n.root, n.g, {x, n.row}, step);
   }
 }
@@ -250,7 +215,7 @@ void Anya::expandCone(uint32_t m) {
     int64_t kx;
     if (!latticeX(s, kx)) return;
     const int k = static_cast<int>(kx);
-    if (!convex(grid_, k, y)) return;
+    if (!grid_.isConvexCorner(k, y)) return;
     const Vertex c{k, y};
     if (grid_.blocked(k - 1, before) && s.n <= 0) {
       const double g = n.g + distance(r, c);
@@ -321,7 +286,7 @@ void Anya::expandCone(uint32_t m) {
 
     // The run's left end: a convex corner c = (k1, y) with its blocked cell up-left (beyond);
     // rays through c heading right are cut, and the path may turn left around c.
-    if (a > 0 && convex(grid_, k1, y)) {
+    if (a > 0 && grid_.isConvexCorner(k1, y)) {
       const Slope sc{a, dist};
       if (inInterval(sc)) {
         const Vertex c{k1, y};
@@ -334,7 +299,7 @@ void Anya::expandCone(uint32_t m) {
         }
       }
     }
-    if (b < 0 && convex(grid_, k2 + 1, y)) {
+    if (b < 0 && grid_.isConvexCorner(k2 + 1, y)) {
       const Slope sc{b, dist};
       if (inInterval(sc)) {
         const Vertex c{k2 + 1, y};
@@ -361,13 +326,10 @@ SearchResult Anya::search(const Vertex& start, const Vertex& goal) {
     result.path = {start};
     return result;
   }
-  if (++generation_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    generation_ = 1;
-  }
+  roots_.nextQuery();
   goal_ = goal;
   nodes_.clear();
-  heap_.clear();
+  open_.clear();
   generated_ = 0;
   acceptRoot(start, 0.0);
 
@@ -385,24 +347,17 @@ SearchResult Anya::search(const Vertex& start, const Vertex& goal) {
     addCone(start, 0.0, -1, start.y + d, d, {lo, 1}, true, {hi, 1}, true);
   }
 
-  auto later = [](const Entry& a, const Entry& b) {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.node > b.node;
-  };
   const uint32_t w = static_cast<uint32_t>(grid_.width() + 1);
   int32_t goalNode = -1;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), later);
-    const Entry e = heap_.back();
-    heap_.pop_back();
+  while (!open_.empty()) {
+    const RealEntry e = open_.pop();
     const Node& n = nodes_[e.node];
     if (n.goal) {
       goalNode = static_cast<int32_t>(e.node);
       break;
     }
     const size_t ri = static_cast<size_t>(n.root.y) * w + static_cast<size_t>(n.root.x);
-    if (n.g > bestG_[ri] + kEps) continue;  // the root was reached shorter since
+    if (n.g > roots_[static_cast<uint32_t>(ri)] + kEps) continue;  // the root was reached shorter since
     ++result.expanded;
     if (n.dir == 0)
       expandFlat(e.node);

@@ -11,6 +11,8 @@
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
 #include "hvg/search/grid_search.h"
+#include "hvg/search/node_memory.h"
+#include "hvg/search/open_list.h"
 
 namespace hvg {
 
@@ -44,11 +46,6 @@ class Anya : public GridSearch {
     int32_t xlo = 0;  // flat: [xlo, xhi]
     int32_t xhi = 0;
   };
-  struct Entry {
-    double f;
-    double g;
-    uint32_t node;
-  };
 
   void expandCone(uint32_t m);
   void expandFlat(uint32_t m);
@@ -65,11 +62,9 @@ class Anya : public GridSearch {
   const Grid& grid_;
   Vertex goal_;
   std::vector<Node> nodes_;
-  std::vector<Entry> heap_;
-  // Root history (best g per lattice vertex), reused through generation stamps.
-  std::vector<double> bestG_;
-  std::vector<uint32_t> stamp_;
-  uint32_t generation_ = 0;
+  search_detail::OpenList<search_detail::RealEntry> open_;
+  // Root history: the best g per lattice vertex in this query (seen = reached as a root).
+  search_detail::StampedNodes<double> roots_;
   size_t generated_ = 0;
 };
 
