@@ -80,19 +80,46 @@ class OpenList {
   void clear() { heap_.clear(); }
 
   void push(const Entry& e) {
+    size_t i = heap_.size();
     heap_.push_back(e);
-    std::push_heap(heap_.begin(), heap_.end(),
-                   [](const Entry& x, const Entry& y) { return Entry::before(y, x); });
+    siftUp(i, e);
   }
+
+  /// Removes and returns the first entry (the list must not be empty). The hole left at the
+  /// root moves down to a leaf along the better children, then the last entry fills it and
+  /// moves up (few steps: it came from the bottom).
   Entry pop() {
-    std::pop_heap(heap_.begin(), heap_.end(),
-                  [](const Entry& x, const Entry& y) { return Entry::before(y, x); });
-    const Entry top = heap_.back();
+    const Entry top = heap_.front();
+    const Entry last = heap_.back();
     heap_.pop_back();
+    const size_t n = heap_.size();
+    if (n == 0) return top;
+    size_t i = 0;
+    while (true) {
+      const size_t first = kArity * i + 1;
+      if (first >= n) break;
+      const size_t end = first + kArity < n ? first + kArity : n;
+      size_t best = first;
+      for (size_t k = first + 1; k < end; ++k)
+        if (Entry::before(heap_[k], heap_[best])) best = k;
+      heap_[i] = heap_[best];
+      i = best;
+    }
+    siftUp(i, last);
     return top;
   }
 
  private:
+  static constexpr size_t kArity = 4;
+  void siftUp(size_t i, const Entry& e) {
+    while (i > 0) {
+      const size_t parent = (i - 1) / kArity;
+      if (!Entry::before(e, heap_[parent])) break;
+      heap_[i] = heap_[parent];
+      i = parent;
+    }
+    heap_[i] = e;
+  }
   std::vector<Entry> heap_;
 };
 
