@@ -1,8 +1,8 @@
-// Mean time per query of A*, weighted A* (w = 3) and JPS on the street 512 maps and the
-// random512-40-* maps of the shared benchmark folder. Each benchmark is one pass over a fixed
-// deterministic subset: every HVG_BENCH_STRIDE-th query (default 20) of every scenario, start and
-// goal at the lattice vertex (x, y) of the scenario cell. After the runs a CSV summary with the
-// JPS / A* time ratio of this run goes to stdout.
+// Mean time per query of A*, weighted A* (w = 3), JPS, Theta*, Lazy Theta* and ANYA on the street
+// 512 maps and the random512-40-* maps of the shared benchmark folder. Each benchmark is one pass
+// over a fixed deterministic subset: every HVG_BENCH_STRIDE-th query (default 20) of every
+// scenario, start and goal at the lattice vertex (x, y) of the scenario cell. After the runs a CSV
+// summary with the JPS / A* time ratio of this run goes to stdout.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -119,7 +119,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "search_bench: no maps under %s\n", maps.string().c_str());
     return 1;
   }
-  const std::vector<std::string> searches = {"astar", "wastar", "jps"};
+  const std::vector<std::string> searches = {"astar", "wastar",    "jps",
+                                             "theta", "lazytheta", "anya"};
   std::vector<Totals> totals(sets.size() * searches.size());
   for (size_t i = 0; i < sets.size(); ++i)
     for (size_t j = 0; j < searches.size(); ++j) {

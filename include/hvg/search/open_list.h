@@ -28,6 +28,9 @@ struct OctileEntry {
     const int32_t fd = gd + static_cast<int32_t>(h.diagonal);
     return {fs + fd * kSqrt2, gs + gd * kSqrt2, fs, fd, gs, gd, node};
   }
+  static bool sameF(const OctileEntry& a, const OctileEntry& b) {
+    return a.fs == b.fs && a.fd == b.fd;
+  }
   static bool before(const OctileEntry& a, const OctileEntry& b) {
     // Equal counts are the common tie (octile f is constant along many paths): test them first;
     // different counts never compare equal (sqrt2 is irrational).
@@ -50,6 +53,7 @@ struct WeightedEntry {
                             uint32_t node) {
     return {gs + gd * kSqrt2 + weight * h.value(), gs, gd, node};
   }
+  static bool sameF(const WeightedEntry& a, const WeightedEntry& b) { return a.f == b.f; }
   static bool before(const WeightedEntry& a, const WeightedEntry& b) {
     if (a.f != b.f) return a.f < b.f;
     if (a.gs != b.gs || a.gd != b.gd)
@@ -65,6 +69,7 @@ struct RealEntry {
   double g;
   uint32_t node;
 
+  static bool sameF(const RealEntry& a, const RealEntry& b) { return a.f == b.f; }
   static bool before(const RealEntry& a, const RealEntry& b) {
     if (a.f != b.f) return a.f < b.f;
     if (a.g != b.g) return a.g > b.g;
@@ -72,9 +77,11 @@ struct RealEntry {
   }
 };
 
+/// A 4-ary min-heap of entries in Entry::before order.
 template <class Entry>
-class OpenList {
+class EntryHeap {
  public:
+  const Entry& top() const { return heap_.front(); }
   bool empty() const { return heap_.empty(); }
   size_t size() const { return heap_.size(); }
   void clear() { heap_.clear(); }
@@ -121,6 +128,41 @@ class OpenList {
     heap_[i] = e;
   }
   std::vector<Entry> heap_;
+};
+
+/// The open list: Entry::before order, with entries whose f equals the f last popped (the
+/// common case in A* on a lattice: moving towards the goal keeps f) kept in a second, small
+/// heap. pop() takes the better of the two tops, so the order is exactly one heap's.
+template <class Entry>
+class OpenList {
+ public:
+  bool empty() const { return level_.empty() && rest_.empty(); }
+  size_t size() const { return level_.size() + rest_.size(); }
+  void clear() {
+    level_.clear();
+    rest_.clear();
+    havePopped_ = false;
+  }
+  void push(const Entry& e) {
+    if (havePopped_ && Entry::sameF(e, last_))
+      level_.push(e);
+    else
+      rest_.push(e);
+  }
+  /// Removes and returns the first entry (the list must not be empty).
+  Entry pop() {
+    const bool fromLevel =
+        !level_.empty() && (rest_.empty() || !Entry::before(rest_.top(), level_.top()));
+    last_ = fromLevel ? level_.pop() : rest_.pop();
+    havePopped_ = true;
+    return last_;
+  }
+
+ private:
+  EntryHeap<Entry> level_;  // f == f of last_
+  EntryHeap<Entry> rest_;
+  Entry last_{};
+  bool havePopped_ = false;
 };
 
 }  // namespace hvg::search_detail
