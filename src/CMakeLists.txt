@@ -18,6 +18,7 @@ set(HVG_SEARCH_SOURCES
     search/anya.cpp
     search/astar.cpp
     search/jps.cpp
+    search/lattice.cpp
     search/planners.cpp
     search/theta_star.cpp)
 set(HVG_POST_SOURCES

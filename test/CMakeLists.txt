@@ -35,8 +35,8 @@ foreach(t bundled_data_test image_test movingai_test reader_fuzz_test ros_map_te
           shared_maps_test)
   hvg_add_test(${t} LABEL io SOURCES io/${t}.cpp)
 endforeach()
-foreach(t anya_test astar_test baselines_shared_maps_test jps_test search_shared_maps_test
-          theta_star_test)
+foreach(t anya_test astar_test baselines_shared_maps_test jps_test lattice_test map_edit_test
+          search_shared_maps_test theta_star_test)
   hvg_add_test(${t} LABEL search SOURCES search/${t}.cpp)
 endforeach()
 foreach(t greedy_test hvg_test string_pull_test thread_pool_test)
