@@ -19,20 +19,15 @@ option(HVG_BUILD_OMPL "Build the OMPL plugin (plugins/)" ON)
 option(HVG_BUILD_TESTS "Build the GoogleTest suite (test/)" ON)
 option(HVG_BUILD_DEMOS "Build the demos and the hvg command line (demos/)" ON)
 option(HVG_BUILD_BENCH "Build the benchmarks (bench/)" ON)
-option(HVG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(HvgWarnings)
+include(HvgSanitizers)
 
 find_package(Threads REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-
-if(HVG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
 
 # Where the read-only benchmark maps live (../shared/maps beside the checkout by default).
 set(HVG_SHARED_MAPS_DIR "${PROJECT_SOURCE_DIR}/../shared/maps" CACHE PATH
@@ -48,6 +43,9 @@ if(HVG_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(test)
+endif()
+if(HVG_FUZZ)
+  add_subdirectory(test/fuzz)
 endif()
 if(HVG_BUILD_DEMOS)
   add_subdirectory(demos)
