@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <string>
 
 #include "hvg/util/error.h"
 
@@ -13,9 +14,20 @@ constexpr size_t wordsFor(int bits) { return (static_cast<size_t>(bits) + 63) / 
 }  // namespace
 
 Grid::Grid(int width, int height) {
-  if (width < 0 || height < 0) throw Error("grid size must be non-negative");
+  // Limits checked before anything is allocated (docs/limits.md): a side of at most 2^20 cells
+  // and at most 2^31 cells in all (the two bit copies then take at most about 512 MiB).
+  const std::string size = std::to_string(width) + " x " + std::to_string(height);
+  if (width < 0 || height < 0) throw Error("grid size " + size + " must be non-negative");
   constexpr int kMaxSide = 1 << 20;
-  if (width > kMaxSide || height > kMaxSide) throw Error("grid side larger than 2^20 cells");
+  constexpr uint64_t kMaxCells = uint64_t{1} << 31;
+  if (width > kMaxSide || height > kMaxSide)
+    throw Error("grid " + size + " has a side larger than the 2^20 (1048576) cells supported");
+  const uint64_t cells = static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
+  if (cells > kMaxCells)
+    throw Error("grid " + size + " has " + std::to_string(cells) +
+                " cells, more than the 2^31 (2147483648) supported; its occupancy bits alone "
+                "would take " +
+                std::to_string((2 * cells / 8) >> 20) + " MiB");
   width_ = width;
   height_ = height;
   rowWords_ = wordsFor(width + 2);

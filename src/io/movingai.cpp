@@ -1,5 +1,6 @@
 #include "hvg/io/movingai.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -17,7 +18,8 @@ namespace hvg {
 
 namespace {
 
-constexpr int kMaxSide = 1 << 20;  // Grid's limit
+constexpr int kMaxSide = 1 << 20;  // Grid's limits (docs/limits.md)
+constexpr long long kMaxCells = 1LL << 31;
 
 std::string readWholeFile(const std::string& path) {
   std::error_code ec;
@@ -224,6 +226,11 @@ Grid parseMapText(std::string_view text, const std::string& name) {
     throw ParseError(name, lines.number() + (sawMap ? 0 : 1),
                      "truncated header: missing " + missing.substr(0, missing.size() - 1));
   }
+  if (width * height > kMaxCells)
+    throw ParseError(name, std::max(widthLine, heightLine),
+                     "map " + std::to_string(width) + " x " + std::to_string(height) + " has " +
+                         std::to_string(width * height) +
+                         " cells, more than the 2^31 (2147483648) supported");
   const int w = static_cast<int>(width);
   const int h = static_cast<int>(height);
   // First pass: check every row before allocating anything of the header's size.
