@@ -3,8 +3,8 @@
 #include <string>
 
 #include "hvg/domain/lattice_moves.h"
-#include "hvg/geometry/line_of_sight.h"
 #include "hvg/geometry/length.h"
+#include "hvg/geometry/line_of_sight.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
 

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Static checks on the project's own code (docs/testing.md): clang-format-14 in check mode on every
+# tracked C/C++ file (each file finds its own .clang-format), then clang-tidy-14 with the root
+# .clang-tidy over the translation units of build/compile_commands.json, run in parallel.
+# Usage: scripts/check.sh [file...]   (default: everything; given files: only those)
+# A clang-tidy finding fails the check unless its file is listed in scripts/tidy-pending.txt
+# (findings in files other engineers own, reported to them; printed, not fatal).
+# Environment: HVG_BUILD_DIR (for compile_commands.json), HVG_TIDY_JOBS (default nproc).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${HVG_BUILD_DIR:-$ROOT/build}"
+JOBS="${HVG_TIDY_JOBS:-$(nproc)}"
+cd "$ROOT"
+status=0
+
+if [ "$#" -gt 0 ]; then
+  files=("$@")
+else
+  mapfile -t files < <(git ls-files '*.cpp' '*.h')
+fi
+
+# 1. clang-format (a file may be a symlink's target style: bench/ompl, demos/ompl -> plugins/).
+fmt_bad=()
+for f in "${files[@]}"; do
+  case "$f" in *.cpp | *.h) ;; *) continue ;; esac
+  clang-format-14 --dry-run -Werror "$f" >/dev/null 2>&1 || fmt_bad+=("$f")
+done
+if [ "${#fmt_bad[@]}" -ne 0 ]; then
+  echo "clang-format: ${#fmt_bad[@]} file(s) not formatted (run clang-format-14 -i on them):"
+  printf '  %s\n' "${fmt_bad[@]}"
+  status=1
+else
+  echo "clang-format: ${#files[@]} files clean"
+fi
+
+# 2. clang-tidy over translation units (.cpp files in compile_commands.json).
+if [ ! -f "$BUILD/compile_commands.json" ]; then
+  echo "clang-tidy: no $BUILD/compile_commands.json (configure the Release build first)"
+  exit 1
+fi
+mapfile -t units < <(python3 - "$BUILD/compile_commands.json" "$ROOT" "${files[@]}" <<'PY'
+import json, os, sys
+db, root, wanted = sys.argv[1], sys.argv[2], set(sys.argv[3:])
+seen = set()
+for e in json.load(open(db)):
+    f = os.path.relpath(os.path.join(e["directory"], e["file"]), root)
+    if f in wanted and f not in seen:
+        seen.add(f)
+        print(f)
+PY
+)
+pending=()
+if [ -f "$ROOT/scripts/tidy-pending.txt" ]; then
+  mapfile -t pending < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "$ROOT/scripts/tidy-pending.txt")
+fi
+log="$(mktemp)"
+trap 'rm -f "$log"' EXIT
+start=$SECONDS
+if [ "${#units[@]}" -gt 0 ]; then
+  run-clang-tidy-14 -p "$BUILD" -j "$JOBS" -quiet "${units[@]/#/$ROOT/}" >"$log" 2>&1 || true
+fi
+# Findings as "file:line:col: warning: ... [check]", relative to the root, once each.
+mapfile -t findings < <(grep -E '^/[^ ]+:[0-9]+:[0-9]+: (warning|error):' "$log" |
+  sed "s|^$ROOT/||" | sort -u)
+fatal=()
+later=()
+for f in "${findings[@]}"; do
+  file="${f%%:*}"
+  is_pending=0
+  for p in "${pending[@]}"; do [ "$file" = "$p" ] && is_pending=1; done
+  if [ "$is_pending" = 1 ]; then later+=("$f"); else fatal+=("$f"); fi
+done
+echo "clang-tidy: ${#units[@]} translation units in $((SECONDS - start)) s, ${#fatal[@]} finding(s)," \
+  "${#later[@]} pending in files listed in scripts/tidy-pending.txt"
+if [ "${#later[@]}" -ne 0 ]; then printf '  pending: %s\n' "${later[@]}"; fi
+if [ "${#fatal[@]}" -ne 0 ]; then
+  printf '  %s\n' "${fatal[@]}"
+  status=1
+fi
+if [ "$status" -eq 0 ]; then echo "static checks: clean"; else echo "static checks: FAILED"; fi
+exit "$status"
