@@ -2,7 +2,10 @@
 # Static checks on the project's own code (docs/testing.md): clang-format-14 in check mode on every
 # tracked C/C++ file (each file finds its own .clang-format), then clang-tidy-14 with the root
 # .clang-tidy over the translation units of build/compile_commands.json, run in parallel.
-# Usage: scripts/check.sh [file...]   (default: everything; given files: only those)
+# Usage: scripts/check.sh [--all | file...]
+#   default  clang-format on every file, clang-tidy on the shipped code (src/, plugins/, demos/)
+#   --all    clang-tidy on the tests and benchmarks too (about 2.5x longer; docs/testing.md)
+#   file...  both checks on those files only
 # A clang-tidy finding fails the check unless its file is listed in scripts/tidy-pending.txt
 # (findings in files other engineers own, reported to them; printed, not fatal).
 # Environment: HVG_BUILD_DIR (for compile_commands.json), HVG_TIDY_JOBS (default nproc).
@@ -13,10 +16,18 @@ JOBS="${HVG_TIDY_JOBS:-$(nproc)}"
 cd "$ROOT"
 status=0
 
+all=0
+if [ "${1:-}" = "--all" ]; then
+  all=1
+  shift
+fi
+tidy_scope='^(src|plugins|demos)/'
 if [ "$#" -gt 0 ]; then
   files=("$@")
+  tidy_scope='.'
 else
   mapfile -t files < <(git ls-files '*.cpp' '*.h')
+  if [ "$all" = 1 ]; then tidy_scope='.'; fi
 fi
 
 # 1. clang-format (a file may be a symlink's target style: bench/ompl, demos/ompl -> plugins/).
@@ -38,13 +49,13 @@ if [ ! -f "$BUILD/compile_commands.json" ]; then
   echo "clang-tidy: no $BUILD/compile_commands.json (configure the Release build first)"
   exit 1
 fi
-mapfile -t units < <(python3 - "$BUILD/compile_commands.json" "$ROOT" "${files[@]}" <<'PY'
-import json, os, sys
-db, root, wanted = sys.argv[1], sys.argv[2], set(sys.argv[3:])
+mapfile -t units < <(python3 - "$BUILD/compile_commands.json" "$ROOT" "$tidy_scope" "${files[@]}" <<'PY'
+import json, os, re, sys
+db, root, scope, wanted = sys.argv[1], sys.argv[2], re.compile(sys.argv[3]), set(sys.argv[4:])
 seen = set()
 for e in json.load(open(db)):
     f = os.path.relpath(os.path.join(e["directory"], e["file"]), root)
-    if f in wanted and f not in seen:
+    if f in wanted and scope.search(f) and f not in seen:
         seen.add(f)
         print(f)
 PY
