@@ -53,12 +53,11 @@ size_t replay(const Target& target, const char* folder) {
   return n;
 }
 
-TEST(FuzzerRegressions, SeedCorpusPassesEveryTargetsProperty) {
-  for (const Target& t : kTargets) EXPECT_GE(replay(t, "corpus"), 3U) << t.name << " seeds";
-}
-
-TEST(FuzzerRegressions, EveryInputAFuzzerCrashedOnPasses) {
-  for (const Target& t : kTargets) replay(t, "regressions");
+TEST(FuzzerRegressions, SeedsAndCrashInputsPassEveryTargetsProperty) {
+  for (const Target& t : kTargets) {
+    EXPECT_GE(replay(t, "corpus"), 3U) << t.name << " seeds";
+    replay(t, "regressions");  // none yet: no fuzzer has found a crash (docs/testing.md)
+  }
 }
 
 TEST(FuzzerRegressions, EngineInputsDecodeAsDocumented) {
