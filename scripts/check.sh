@@ -68,7 +68,7 @@ log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
 start=$SECONDS
 if [ "${#units[@]}" -gt 0 ]; then
-  run-clang-tidy-14 -p "$BUILD" -j "$JOBS" -quiet "${units[@]/#/$ROOT/}" >"$log" 2>&1 || true
+  PYTHONUNBUFFERED=1 run-clang-tidy-14 -p "$BUILD" -j "$JOBS" -quiet "${units[@]/#/$ROOT/}" >"$log" 2>&1 || true
 fi
 # Findings as "file:line:col: warning: ... [check]", relative to the root, once each.
 mapfile -t findings < <(grep -E '^/[^ ]+:[0-9]+:[0-9]+: (warning|error):' "$log" |

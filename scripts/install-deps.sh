@@ -7,6 +7,7 @@ PACKAGES=(
   libompl-dev libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libboost-filesystem-dev
   libboost-program-options-dev libboost-serialization-dev libboost-system-dev
   libgtest-dev libbenchmark-dev libpng-dev libcairo2-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  clang-format-14 clang-tidy-14 clang-14 libclang-rt-14-dev
 )
 
 missing=()

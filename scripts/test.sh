@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The README's test command, and all that CI (.ci/run) does. In order:
 #   1. installs what is missing, builds everything (Release, build/) and runs the whole suite;
-#   2. the static checks (scripts/check.sh: clang-format and clang-tidy);
-#   3. AddressSanitizer + UndefinedBehaviorSanitizer: builds only the tests and bin/hvg (build-asan/,
-#      -O1) and runs the suite, minus the tests labelled or named in SANITIZER_SKIP below;
-#   4. ThreadSanitizer on the thread pool, engine, plugin and concurrency tests (scripts/tsan.sh).
+#   2. AddressSanitizer + UndefinedBehaviorSanitizer: builds only the tests and bin/hvg (build-asan/,
+#      -O1) and runs the suite, minus the tests named in SANITIZER_SKIP below;
+#   3. ThreadSanitizer on the thread pool, engine, plugin and concurrency tests (scripts/tsan.sh);
+#   4. the static checks (scripts/check.sh: clang-format and clang-tidy).
 # Prints every suite's ctest summary and exits non-zero if any step failed (all steps run).
 # Environment: HVG_BUILD_DIR, HVG_ASAN_BUILD_DIR, HVG_TSAN_BUILD_DIR (build folders);
 # HVG_TEST_QUICK=1 runs step 1 only. See docs/testing.md.
@@ -33,9 +33,6 @@ if [ "${HVG_TEST_QUICK:-0}" = 1 ]; then
   exit 0
 fi
 
-bash "$ROOT/scripts/check.sh" 2>&1 | tee "$LOGS/check.log" || failed+=("static checks")
-stamp "static checks done"
-
 # ASan + UBSan. Only what the suite runs is built: the test executables and bin/hvg (the CLI
 # tests run it); no benchmark, no demo.
 if [ ! -f "$ASAN_BUILD/build.ninja" ]; then
@@ -63,6 +60,9 @@ unset ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS
 
 HVG_TSAN_LOG="$LOGS/tsan.log" bash "$ROOT/scripts/tsan.sh" || failed+=("TSan suite")
 stamp "TSan suite done"
+
+bash "$ROOT/scripts/check.sh" 2>&1 | tee "$LOGS/check.log" || failed+=("static checks")
+stamp "static checks done"
 
 summary() {
   local tail
