@@ -67,8 +67,20 @@ fi
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
 start=$SECONDS
+tidy_rc=0
 if [ "${#units[@]}" -gt 0 ]; then
-  PYTHONUNBUFFERED=1 run-clang-tidy-14 -p "$BUILD" -j "$JOBS" -quiet "${units[@]/#/$ROOT/}" >"$log" 2>&1 || true
+  PYTHONUNBUFFERED=1 run-clang-tidy-14 -p "$BUILD" -j "$JOBS" -quiet "${units[@]/#/$ROOT/}" \
+    >"$log" 2>&1 || tidy_rc=$?
+fi
+# (run-clang-tidy-14 always passes --use-color: strip the colour codes first.)
+sed -i 's/\x1b\[[0-9;]*m//g' "$log"
+# Every unit must have been analysed (run-clang-tidy prints each command as it finishes); a
+# compile error or an interrupted run is a failure, never a clean result.
+done_units="$(grep -c '^clang-tidy-14 ' "$log" || true)"
+if [ "$tidy_rc" -ne 0 ] || [ "$done_units" -ne "${#units[@]}" ]; then
+  echo "clang-tidy: did not complete (exit $tidy_rc, $done_units of ${#units[@]} units); its output:"
+  grep -E 'error:|Error' "$log" | head -20
+  status=1
 fi
 # Findings as "file:line:col: warning: ... [check]", relative to the root, once each.
 mapfile -t findings < <(grep -E '^/[^ ]+:[0-9]+:[0-9]+: (warning|error):' "$log" |
