@@ -38,7 +38,7 @@ Path withoutRepeats(const Path& path) {
 Path greedySmooth(const Grid& grid, const Path& path) {
   using namespace post_detail;
   requireValid(grid, path, "greedySmooth");
-  const Path input = withoutRepeats(path);
+  Path input = withoutRepeats(path);  // not const: may be returned, by move
   Path cur = input;
   bool changed = true;
   while (changed && cur.size() > 2) {

@@ -173,7 +173,7 @@ Pulled funnel(const Vertex& s, const Vertex& g, const std::vector<Cell>& cells) 
 Path stringPull(const Grid& grid, const Path& path) {
   using namespace post_detail;
   requireValid(grid, path, "stringPull");
-  const Path input = withoutRepeats(path);
+  Path input = withoutRepeats(path);  // not const: may be returned, by move
   if (input.size() <= 2) return input;
 
   // The corridor of the cells the path visits.
