@@ -1,17 +1,9 @@
 // libFuzzer target fuzz_image: the property is checkImage in fuzz_properties.h.
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <string>
 
 #include "fuzz_properties.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string failure = hvg::fuzz::checkImage(data, size);
-  if (!failure.empty()) {
-    std::fprintf(stderr, "fuzz_image: %s\n", failure.c_str());
-    std::abort();
-  }
-  return 0;
+  return hvg::fuzz::runTarget(hvg::fuzz::checkImage, "fuzz_image", data, size);
 }

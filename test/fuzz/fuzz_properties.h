@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -173,6 +175,18 @@ inline std::string checkEngine(const uint8_t* data, size_t size) {
     if (input.lattice || out > in + 1e-9 * (1.0 + in)) return fail("output longer than the input");
   }
   return {};
+}
+
+/// The body of every LLVMFuzzerTestOneInput: runs check and aborts (a libFuzzer crash, with the
+/// input saved) when the property fails.
+inline int runTarget(std::string (*check)(const uint8_t*, size_t), const char* target,
+                     const uint8_t* data, size_t size) {
+  const std::string failure = check(data, size);
+  if (!failure.empty()) {
+    std::fprintf(stderr, "%s: %s\n", target, failure.c_str());
+    std::abort();
+  }
+  return 0;
 }
 
 }  // namespace fuzz
