@@ -20,6 +20,7 @@ TEST(SharedEngine, ConcurrentRunsGiveTheSingleThreadedAnswers) {
   constexpr int kThreads = 4;
   std::vector<std::vector<Path>> got(kThreads);
   std::vector<std::thread> threads;
+  threads.reserve(kThreads);
   for (int t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
       for (size_t i = 0; i < queries.size(); ++i)

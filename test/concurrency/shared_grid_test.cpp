@@ -21,6 +21,7 @@ TEST(SharedGrid, OwnEnginesOnOneConstGridGiveTheSingleThreadedAnswers) {
   constexpr int kThreads = 4;
   std::vector<std::vector<Path>> got(kThreads);
   std::vector<std::thread> threads;
+  threads.reserve(kThreads);
   for (int t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
       // Two engine threads each: the engines' pools run at the same time as the user threads.
@@ -51,6 +52,7 @@ TEST(SharedGrid, OwnSearchesOfEveryKindOnOneConstGrid) {
   // Every kind of search on its own thread, two threads per kind, all at once.
   std::vector<std::vector<SearchResult>> got(2 * names.size());
   std::vector<std::thread> threads;
+  threads.reserve(got.size());
   for (size_t t = 0; t < got.size(); ++t)
     threads.emplace_back([&, t] {
       const std::unique_ptr<GridSearch> s = makeSearch(names[t % names.size()], grid);
@@ -73,6 +75,7 @@ TEST(SharedGrid, ValidatorAndEngineReadTheGridTogether) {
   const std::vector<test::Query> queries = test::makeQueries(grid, 8, 7);
   std::vector<int> validCount(3, 0);
   std::vector<std::thread> threads;
+  threads.reserve(3);
   for (int t = 0; t < 3; ++t)
     threads.emplace_back([&, t] {
       HvgEngine engine(test::parallelOptions(2));
