@@ -8,6 +8,7 @@ PACKAGES=(
   libboost-program-options-dev libboost-serialization-dev libboost-system-dev
   libgtest-dev libbenchmark-dev libpng-dev libcairo2-dev nlohmann-json3-dev libcli11-dev
   libyaml-cpp-dev doxygen
+  clang-format-14 clang-tidy-14 clang-14 libclang-rt-14-dev
 )
 
 missing=()
