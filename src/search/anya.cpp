@@ -357,7 +357,8 @@ SearchResult Anya::search(const Vertex& start, const Vertex& goal) {
       break;
     }
     const size_t ri = static_cast<size_t>(n.root.y) * w + static_cast<size_t>(n.root.x);
-    if (n.g > roots_[static_cast<uint32_t>(ri)] + kEps) continue;  // the root was reached shorter since
+    if (n.g > roots_[static_cast<uint32_t>(ri)] + kEps)
+      continue;  // the root was reached shorter since
     ++result.expanded;
     if (n.dir == 0)
       expandFlat(e.node);
