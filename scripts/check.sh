@@ -84,7 +84,7 @@ if [ "$tidy_rc" -ne 0 ] || [ "$done_units" -ne "${#units[@]}" ]; then
 fi
 # Findings as "file:line:col: warning: ... [check]", relative to the root, once each.
 mapfile -t findings < <(grep -E '^/[^ ]+:[0-9]+:[0-9]+: (warning|error):' "$log" |
-  sed "s|^$ROOT/||" | sort -u)
+  sed "s|^$ROOT/||" | grep -v '^/' | sort -u)  # third-party headers (CGAL's Mpzf.h) are not ours
 fatal=()
 later=()
 for f in "${findings[@]}"; do

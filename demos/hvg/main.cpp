@@ -1,4 +1,5 @@
 // hvg: the command line of the HVG post-processor. See docs/cli.md.
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <functional>
@@ -17,9 +18,7 @@ std::string subcommandName(const CLI::App& app) {
   return "";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int runHvg(int argc, char** argv) {
   using namespace hvg::cli;
   CLI::App app{
       "hvg: Euclidean distance-optimal post-processing of grid paths with the homotopic "
@@ -73,5 +72,16 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << prog << ": internal error: " << e.what() << "\n";
     return kExitInput;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return runHvg(argc, argv);
+  } catch (...) {  // runHvg answers every exception itself; this only keeps main noexcept
+    std::fputs("hvg: internal error\n", stderr);
+    return 1;
   }
 }

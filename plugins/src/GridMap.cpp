@@ -310,7 +310,7 @@ namespace ompl
             states = written;
             interpolateOtherCoordinates(space, path);
             assignYaw(space, path);
-            const hvg::PathCheck check = hvg::validatePath(grid_, cellPath(path));
+            hvg::PathCheck check = hvg::validatePath(grid_, cellPath(path));
             if (!check.valid())
             {
                 for (std::size_t i = 1; i + 1 < written.size(); ++i)

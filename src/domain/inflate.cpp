@@ -112,7 +112,7 @@ Grid inflateGrid(const Grid& grid, double radius, InflateBorder border) {
           int hi = std::min(w - 1, sources[i] + a);
           for (++i; i < sources.size() && sources[i] - a <= hi + 1; ++i)
             hi = std::min(w - 1, sources[i] + a);
-          std::memset(dst + lo, 1, static_cast<size_t>(hi - lo + 1));
+          std::memset(dst + lo, 1, static_cast<size_t>(hi - lo) + 1);
         }
       }
     }

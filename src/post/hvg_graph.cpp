@@ -307,7 +307,8 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   open.push({h[0], 0.0, startState});
 
   const bool parallel = pool && pool->size() > 1 && n >= parallelThreshold;
-  const size_t chunk = parallel ? (n + 4 * pool->size() - 1) / (4 * pool->size()) : n;
+  const size_t workers = parallel ? size_t{4} * pool->size() : 1;
+  const size_t chunk = parallel ? (n + workers - 1) / workers : n;
   std::vector<size_t> testedPerChunk((n + chunk - 1) / chunk, 0);
   std::vector<size_t> shadowedPerChunk((n + chunk - 1) / chunk, 0);
   constexpr int64_t kR = ShadowTable::kRadius;

@@ -70,8 +70,10 @@ int64_t crossingPos2(FramePoint a, FramePoint b, int64_t k) {
 }
 
 double crossingAt(FramePoint a, FramePoint b, int64_t k, int64_t pos2) {
-  if (pos2 % 2 == 0) return static_cast<double>(pos2 / 2);
-  const double lo = static_cast<double>((pos2 - 1) / 2);
+  const int64_t half = pos2 / 2;  // exact: even pos2 is the lattice point, odd the cell after it
+  if (pos2 % 2 == 0) return static_cast<double>(half);
+  const int64_t cellLo = (pos2 - 1) / 2;
+  const double lo = static_cast<double>(cellLo);
   const double u = a.u + (static_cast<double>(k) - a.v) * (b.u - a.u) / (b.v - a.v);
   return std::min(std::max(u, lo + 1e-9), lo + 1 - 1e-9);  // keep the decided interval
 }

@@ -140,7 +140,7 @@ std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& 
       stops[t] = scanLine(grid, origins[t].from, origins[t].dir, origins[t].stopAtFrom);
   };
   if (pool && pool->size() > 1 && n >= 2 * parallelThreshold)
-    pool->parallelFor(0, n, (n + 4 * pool->size() - 1) / (4 * pool->size()), scan);
+    pool->parallelFor(0, n, (n + size_t{4} * pool->size() - 1) / (size_t{4} * pool->size()), scan);
   else
     scan(0, n);
   return stops;

@@ -47,7 +47,7 @@ struct ShadowTable::Directions {
               [](const Vertex& a, const Vertex& b) { return angleLess(a.x, a.y, b.x, b.y); });
     elements = 2 * dirs.size();
     words = (elements + 63) / 64;
-    const size_t cells = static_cast<size_t>(kSide * kSide);
+    const size_t cells = static_cast<size_t>(kSide) * kSide;
     cell.assign(cells * words, 0);
     rowPair.assign(cells * words, 0);
     colPair.assign(cells * words, 0);
@@ -56,7 +56,7 @@ struct ShadowTable::Directions {
       for (int cx = 0; cx < kSide; ++cx) {
         const int x = cx - kR;
         const int y = cy - kR;
-        const size_t at = static_cast<size_t>(cy * kSide + cx);
+        const size_t at = static_cast<size_t>(cy) * kSide + static_cast<size_t>(cx);
         openExtent(x, y, x + 1, y + 1, &cell[at * words]);
         if (cx + 1 < kSide) openExtent(x, y, x + 2, y + 1, &rowPair[at * words]);
         if (cy + 1 < kSide) openExtent(x, y, x + 1, y + 2, &colPair[at * words]);
@@ -151,7 +151,7 @@ void ShadowTable::compute(const Grid& grid, const Vertex& u) {
     const uint32_t up = cy + 1 < kSide ? r & row[cy + 1] : 0;
     for (uint32_t m = r; m; m &= m - 1) {
       const int cx = __builtin_ctz(m);
-      const size_t at = static_cast<size_t>(cy * kSide + cx);
+      const size_t at = static_cast<size_t>(cy) * kSide + static_cast<size_t>(cx);
       orMask(dirs_.cell, at);
       if ((right >> cx) & 1U) orMask(dirs_.rowPair, at);
       if ((up >> cx) & 1U) orMask(dirs_.colPair, at);
@@ -169,7 +169,8 @@ void ShadowTable::compute(const Grid& grid, const Vertex& u) {
     if (cy == kR) pinch &= ~(1U << kR);  // u itself
     for (; pinch; pinch &= pinch - 1) {
       const int cx = __builtin_ctz(pinch);
-      const size_t e = dirs_.pointElement[static_cast<size_t>(cy * kSide + cx)];
+      const size_t e =
+          dirs_.pointElement[static_cast<size_t>(cy) * kSide + static_cast<size_t>(cx)];
       covered_[e >> 6] |= uint64_t{1} << (e & 63);
     }
   }

@@ -194,7 +194,7 @@ void Anya::expandCone(uint32_t m) {
   const Rows rows{grid_};
   const Vertex r = n.root;
   const int y = n.row;
-  const int d = n.dir;
+  const int d = n.dir;  // NOLINT(bugprone-signed-char-misuse): a sign, -1, 0 or +1
   const int64_t dist = std::abs(static_cast<int64_t>(y) - r.y);
   const int beyond = d > 0 ? y : y - 1;  // the strip of cells between row y and row y + d
   const int before = d > 0 ? y - 1 : y;

@@ -18,6 +18,7 @@
 #include "hvg/geometry/point.h"
 #include "hvg/io/image.h"
 #include "hvg/io/movingai.h"
+#include "hvg/io/ros_map.h"
 #include "hvg/post/hvg.h"
 #include "hvg/util/error.h"
 
@@ -71,6 +72,32 @@ inline std::string checkImage(const uint8_t* data, size_t size) {
       return "more free cells than cells";
   } catch (const ParseError&) {
   }
+  return {};
+}
+
+// ---- fuzz_ros_map: the text of a map_server YAML file. Either a ParseError, or the fields keep
+// the promises of parseRosMapYaml (and rosCellValue answers every grey level).
+inline std::string checkRosMap(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  RosMapInfo info;
+  try {
+    info = parseRosMapYaml(text, "fuzz.yaml");
+  } catch (const ParseError&) {
+    return {};
+  }
+  if (!std::isfinite(info.resolution) || !(info.resolution > 0)) return "bad resolution accepted";
+  if (!std::isfinite(info.originX) || !std::isfinite(info.originY) ||
+      !std::isfinite(info.originYaw))
+    return "non-finite origin accepted";
+  if (!(info.freeThresh >= 0 && info.freeThresh <= info.occupiedThresh && info.occupiedThresh <= 1))
+    return "thresholds out of order accepted";
+  if (info.mode != "trinary" && info.mode != "scale" && info.mode != "raw")
+    return "unknown mode accepted: " + info.mode;
+  for (int grey = 0; grey < 256; ++grey)
+    for (const bool transparent : {false, true}) {
+      const int v = rosCellValue(grey, transparent, info);
+      if (v < -1 || v > 255) return "cell value out of range: " + std::to_string(v);
+    }
   return {};
 }
 

@@ -29,6 +29,7 @@ const Target kTargets[] = {
     {"fuzz_movingai_scen", fuzz::checkMovingAiScen},
     {"fuzz_image", fuzz::checkImage},
     {"fuzz_engine", fuzz::checkEngine},
+    {"fuzz_ros_map", fuzz::checkRosMap},
 };
 
 std::string slurp(const fs::path& file) {

@@ -1,0 +1,1 @@
+{image: m.pgm, resolution: 1, origin: [0, 0, 0], negate: 0, occupied_thresh: 1, free_thresh: 0}

@@ -1,0 +1,7 @@
+image: m.pgm
+resolution: 0.1
+origin: [1.5, -2.0, 0.0]
+negate: 1
+occupied_thresh: 0.9
+free_thresh: 0.1
+mode: scale
