@@ -23,4 +23,6 @@ fi
 # Only the targets above are built; the others' tests show up as *_NOT_BUILT and are skipped.
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 cd "$BUILD"
-ctest --output-on-failure --parallel "$(nproc)" --timeout 900 -E 'NOT_BUILT' 2>&1 | tee "$LOG"
+# The docs' programs, doxygen and the install round trip are not built (or not threaded) here.
+ctest --output-on-failure --parallel "$(nproc)" --timeout 900 \
+  -E 'NOT_BUILT|^example_|^doc$|^outside_projects$' 2>&1 | tee "$LOG"
