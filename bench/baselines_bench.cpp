@@ -10,7 +10,7 @@
 // Queries: per map, that many spread evenly over its scenario (index (n - 1) * k / (q - 1), so the
 // longest, last query is included); start and goal are the cells' top-left lattice vertices.
 // Post-processing times include the A* search that feeds them. HVG runs with one thread. Times are
-// process CPU times (clock_gettime(CLOCK_PROCESS_CPUTIME_ID)).
+// thread CPU times (bench/support).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -18,9 +18,9 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "edge_pairs.h"
 #include "hvg/domain/random_map.h"
 #include "hvg/io/movingai.h"
 #include "hvg/post/greedy.h"
@@ -30,6 +30,7 @@
 #include "hvg/search/astar.h"
 #include "hvg/search/jps.h"
 #include "hvg/search/theta_star.h"
+#include "support/bench_support.h"
 
 namespace fs = std::filesystem;
 using namespace hvg;
@@ -57,19 +58,15 @@ struct Tally {
   }
 };
 
-// Process CPU time, not wall time: the benchmark machine is shared, and CPU time is what a query
-// costs whatever else runs beside it.
-double cpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
+// Thread CPU time in seconds (HVG runs on this thread): what a query costs whatever else runs.
 template <class F>
 double timed(F&& f) {
-  const double t0 = cpuSeconds();
-  f();
-  return cpuSeconds() - t0;
+  return bench::timed(std::forward<F>(f)).cpuMs / 1000.0;
+}
+
+void printMachine() {
+  for (const auto& [key, value] : bench::machineDescription())
+    std::printf("# %s: %s\n", key.c_str(), value.c_str());
 }
 
 void print(const std::string& group, const Tally& t) {
@@ -146,6 +143,7 @@ int main(int argc, char** argv) {
     HvgOptions options;
     options.threads = 1;
     HvgEngine engine(options);
+    printMachine();
     std::printf("baselines_bench: random map, 1 HVG thread\n");
     return runRandom(std::atoi(argv[2]), std::atoi(argv[3]),
                      static_cast<size_t>(std::atoi(argv[4])), engine);
@@ -172,6 +170,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "no maps under %s\n", root.string().c_str());
     return 1;
   }
+  printMachine();
   std::printf("baselines_bench: %zu maps, %zu queries per map (evenly spread), 1 HVG thread\n",
               maps.size(), perMap);
 

@@ -23,27 +23,23 @@
 #include "hvg/post/hvg.h"
 #include "hvg/search/astar.h"
 #include "hvg/util/error.h"
+#include "support/bench_support.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-namespace fs = std::filesystem;
+namespace bench = hvg::bench;
+using bench::median;
+using bench::Query;
 
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+std::vector<Query> scenarioQueries(const std::string& scen, const hvg::Grid& grid, size_t count) {
+  return bench::longestScenario(scen, grid, count);
 }
-
-// CPU time of the calling thread: on a shared machine it does not count time spent preempted.
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+std::vector<Query> randomQueries(const hvg::Grid& grid, size_t count, uint64_t seed) {
+  return bench::farQueriesInBigComponent(grid, count, seed);
 }
-
-struct Query {
-  hvg::Vertex s;
-  hvg::Vertex g;
-};
+std::vector<std::string> listMaps(const std::string& dir, const std::string& prefix) {
+  return bench::listMaps(dir, prefix);
+}
 
 struct MapCase {
   std::string name;
@@ -66,104 +62,6 @@ struct Row {
   std::vector<double> astarSamples, hvg1Samples, hvg2Samples, gainSamples;  // per query, wall ms
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
-  const double hi = v[m];
-  if (v.size() % 2 == 1) return hi;
-  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
-}
-
-// The `count` longest queries of a scenario (the last buckets), lattice vertex = top-left corner.
-std::vector<Query> scenarioQueries(const std::string& scen, const hvg::Grid& grid, size_t count) {
-  std::vector<hvg::ScenarioQuery> all = hvg::readScenario(scen);
-  hvg::checkScenario(all, grid, scen);
-  std::vector<Query> out;
-  // Spread over the top buckets: every k-th of the last quarter, deterministic.
-  const size_t from =
-      all.size() - std::min(all.size(), std::max<size_t>(count * 5, all.size() / 4));
-  const size_t step = std::max<size_t>(1, (all.size() - from) / std::max<size_t>(count, 1));
-  for (size_t i = all.size(); i-- > from && out.size() < count;)
-    if ((all.size() - 1 - i) % step == 0)
-      out.push_back({{all[i].startX, all[i].startY}, {all[i].goalX, all[i].goalY}});
-  return out;
-}
-
-// The lattice vertices reachable from v by single moves (canMove; the pinch rule is ignored, so
-// a few may still be unreachable: such queries are skipped).
-std::vector<uint8_t> reachable(const hvg::Grid& grid, hvg::Vertex v, size_t* count) {
-  const size_t w = static_cast<size_t>(grid.width()) + 1;
-  std::vector<uint8_t> seen(w * (static_cast<size_t>(grid.height()) + 1), 0);
-  std::vector<hvg::Vertex> stack{v};
-  seen[static_cast<size_t>(v.y) * w + static_cast<size_t>(v.x)] = 1;
-  *count = 0;
-  while (!stack.empty()) {
-    const hvg::Vertex u = stack.back();
-    stack.pop_back();
-    ++*count;
-    for (int d = 0; d < 8; ++d) {
-      if (!hvg::canMove(grid, u, d)) continue;
-      const hvg::Vertex n{u.x + hvg::kDirX[d], u.y + hvg::kDirY[d]};
-      uint8_t& s = seen[static_cast<size_t>(n.y) * w + static_cast<size_t>(n.x)];
-      if (!s) {
-        s = 1;
-        stack.push_back(n);
-      }
-    }
-  }
-  return seen;
-}
-
-// Random free lattice points at least half the map's diagonal apart, in the component of a
-// vertex whose component holds at least a third of the vertices (fixed seed).
-std::vector<Query> randomQueries(const hvg::Grid& grid, size_t count, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  auto pick = [&] {
-    while (true) {
-      const hvg::Vertex v{static_cast<int32_t>(rng() % static_cast<uint64_t>(grid.width())),
-                          static_cast<int32_t>(rng() % static_cast<uint64_t>(grid.height()))};
-      if (grid.free(v.x, v.y)) return v;  // the vertex is the free cell's corner
-    }
-  };
-  const size_t w = static_cast<size_t>(grid.width()) + 1;
-  const size_t total = w * (static_cast<size_t>(grid.height()) + 1);
-  std::vector<uint8_t> comp;
-  for (int tries = 0; tries < 20; ++tries) {
-    size_t n = 0;
-    comp = reachable(grid, pick(), &n);
-    if (3 * n >= total) break;
-    comp.clear();
-  }
-  std::vector<Query> out;
-  if (comp.empty()) return out;
-  auto pickIn = [&] {
-    while (true) {
-      const hvg::Vertex v = pick();
-      if (comp[static_cast<size_t>(v.y) * w + static_cast<size_t>(v.x)]) return v;
-    }
-  };
-  const double minDist = 0.5 * std::hypot(grid.width(), grid.height());
-  while (out.size() < count) {
-    const hvg::Vertex a = pickIn();
-    const hvg::Vertex b = pickIn();
-    if (hvg::distance(a, b) >= minDist) out.push_back({a, b});
-  }
-  return out;
-}
-
-std::vector<std::string> listMaps(const std::string& dir, const std::string& prefix) {
-  std::vector<std::string> maps;
-  if (!fs::is_directory(dir)) return maps;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n.size() > 4 && n.compare(n.size() - 4, 4, ".map") == 0 && n.rfind(prefix, 0) == 0)
-      maps.push_back(e.path().string());
-  }
-  std::sort(maps.begin(), maps.end());
-  return maps;
-}
-
 void runClass(const std::string& cls, const std::vector<std::string>& mapFiles,
               const std::vector<std::pair<std::string, hvg::Grid>>& generated, size_t perMap,
               hvg::HvgEngine& one, hvg::HvgEngine& two, std::vector<Row>& rows) {
@@ -176,21 +74,17 @@ void runClass(const std::string& cls, const std::vector<std::string>& mapFiles,
     size_t done = 0;
     for (const Query& q : queries) {
       if (done == limit) break;
-      auto t = Clock::now();
-      double c = threadCpuMs();
-      const hvg::SearchResult sr = astar.search(q.s, q.g);
-      const double aMs = msSince(t);
-      const double aCpu = threadCpuMs() - c;
+      hvg::SearchResult sr;
+      const bench::Timing ta = bench::timed([&] { sr = astar.search(q.s, q.g); });
+      const double aMs = ta.wallMs;
+      const double aCpu = ta.cpuMs;
       if (!sr.found || sr.path.size() < 2) continue;
       const hvg::Path input = hvg::toPath(sr.path);
-      t = Clock::now();
-      c = threadCpuMs();
-      const hvg::HvgResult r1 = one.run(grid, input);
-      const double h1 = msSince(t);
-      const double h1Cpu = threadCpuMs() - c;
-      t = Clock::now();
-      const hvg::HvgResult r2 = two.run(grid, input);
-      const double h2 = msSince(t);
+      hvg::HvgResult r1, r2;
+      const bench::Timing t1 = bench::timed([&] { r1 = one.run(grid, input); });
+      const double h1 = t1.wallMs;
+      const double h1Cpu = t1.cpuMs;
+      const double h2 = bench::timed([&] { r2 = two.run(grid, input); }).wallMs;
       if (r1.path.size() != r2.path.size() ||
           !std::equal(r1.path.begin(), r1.path.end(), r2.path.begin()))
         row.identical = false;
@@ -334,6 +228,8 @@ int main(int argc, char** argv) {
       std::cerr << "cannot write " << csv << "\n";
       return 1;
     }
+    for (const auto& [key, value] : bench::machineDescription())
+      f << "# " << key << ": " << value << "\n";
     f << out.str();
   }
   bool ok = true;

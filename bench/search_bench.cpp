@@ -6,10 +6,8 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -17,6 +15,7 @@
 
 #include "hvg/io/movingai.h"
 #include "hvg/search/planners.h"
+#include "support/bench_support.h"
 
 namespace {
 
@@ -37,13 +36,6 @@ struct MapSet {
   }
 };
 
-// CPU time of this thread: the machine is shared, so wall-clock time per query is noisy.
-double threadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 struct Totals {
   std::string set;
   std::string search;
@@ -57,19 +49,10 @@ struct Totals {
 MapSet loadSet(const std::string& name, const fs::path& folder, const std::string& prefix,
                size_t stride) {
   MapSet set{name, {}};
-  if (!fs::is_directory(folder)) return set;
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(folder)) {
-    const std::string f = e.path().filename().string();
-    if (e.path().extension() == ".map" && f.rfind(prefix, 0) == 0) files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  for (const fs::path& f : files) {
-    MapQueries m{hvg::readMovingAiMap(f.string()), {}};
-    const auto scen = hvg::readScenario(f.string() + ".scen");
-    hvg::checkScenario(scen, m.grid, f.string() + ".scen");
-    for (size_t i = 0; i < scen.size(); i += stride)
-      m.queries.push_back({{scen[i].startX, scen[i].startY}, {scen[i].goalX, scen[i].goalY}});
+  for (const std::string& f : hvg::bench::listMaps(folder.string(), prefix)) {
+    MapQueries m{hvg::readMovingAiMap(f), {}};
+    for (const hvg::bench::Query& q : hvg::bench::strideScenario(f + ".scen", m.grid, stride))
+      m.queries.push_back({q.s, q.g});
     set.maps.push_back(std::move(m));
   }
   return set;
@@ -83,14 +66,11 @@ void runPass(benchmark::State& state, const MapSet& set, const std::string& sear
     t = Totals{set.name, search, 0.0, 0.0, 0, 0, 0.0};
     for (size_t k = 0; k < set.maps.size(); ++k)
       for (const auto& [s, g] : set.maps[k].queries) {
-        const auto w0 = std::chrono::steady_clock::now();
-        const double c0 = threadSeconds();
-        const hvg::SearchResult r = searches[k]->search(s, g);
-        const double c1 = threadSeconds();
-        const auto w1 = std::chrono::steady_clock::now();
+        hvg::SearchResult r;
+        const hvg::bench::Timing tm = hvg::bench::timed([&] { r = searches[k]->search(s, g); });
         benchmark::DoNotOptimize(r.length);
-        t.seconds += c1 - c0;
-        t.wallSeconds += std::chrono::duration<double>(w1 - w0).count();
+        t.seconds += tm.cpuMs / 1000.0;
+        t.wallSeconds += tm.wallMs / 1000.0;
         ++t.queries;
         t.expanded += r.expanded;
         t.length += r.length;
@@ -138,6 +118,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
 
+  for (const auto& [key, value] : hvg::bench::machineDescription())
+    std::printf("# %s: %s\n", key.c_str(), value.c_str());
   std::printf(
       "set,search,queries,stride,cpu_us_per_query,wall_us_per_query,expanded_per_query,"
       "mean_length,cpu_time_ratio_vs_astar,speedup_over_astar\n");

@@ -11,11 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "edge_pairs.h"
 #include "hvg/domain/random_map.h"
 #include "hvg/post/hvg.h"
 #include "hvg/search/astar.h"
 #include "hvg/util/thread_pool.h"
+#include "support/bench_support.h"
 
 namespace {
 

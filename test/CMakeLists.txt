@@ -69,3 +69,14 @@ if(HVG_BUILD_DEMOS)
 endif()
 
 add_subdirectory(install)
+
+# scripts/plot_bench.py on a tiny committed CSV fixture (docs/benchmarks.md). It needs Debian's
+# python3 with python3-matplotlib (scripts/install-deps.sh), not a pyenv or venv python.
+find_program(HVG_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HVG_SYSTEM_PYTHON3)
+  set(HVG_SYSTEM_PYTHON3 python3)
+endif()
+add_test(NAME plot_bench_test
+         COMMAND ${HVG_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_bench_test.py
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_bench_test)
+set_tests_properties(plot_bench_test PROPERTIES LABELS bench)
