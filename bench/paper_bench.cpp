@@ -6,7 +6,8 @@
 //       and replaced), N queries spread over FILE.scen, or N pairs inside the largest component
 //       (farQueriesInBigComponent: for dense maps, where far pairs are seldom connected)
 //   paper_bench internals --map FILE --csv OUT (--far N | --scen N) [--label L]
-//       HVG's statistics (HvgStats) on A*'s path, 1 and 2 threads
+//       HVG's statistics (HvgStats) on A*'s path, 1 and 2 threads, after one untimed run of each
+//       (--scen takes the scenario's longest queries)
 //   paper_bench methods
 //       the method labels, one a line
 //   paper_bench memory --map FILE --method LABEL [--start "X Y" --goal "X Y"]
@@ -113,8 +114,11 @@ Args parse(int argc, char** argv) {
 /// scenario's spread queries.
 class QuerySource {
  public:
-  QuerySource(const hvg::Grid& grid, const Args& a) : far_(grid), farCount_(a.far) {
-    if (a.scen) fixed_ = hvg::bench::spreadScenario(a.map + ".scen", grid, a.scen);
+  QuerySource(const hvg::Grid& grid, const Args& a, bool longest = false)
+      : far_(grid), farCount_(a.far) {
+    if (a.scen)
+      fixed_ = longest ? hvg::bench::longestScenario(a.map + ".scen", grid, a.scen)
+                       : hvg::bench::spreadScenario(a.map + ".scen", grid, a.scen);
     if (a.component) {
       // Spares, nearer and nearer: the pinch rule cuts the (pinch-blind) component of a dense
       // map into small pieces, so far pairs may all be unconnected. The CSV keeps the ends.
@@ -245,13 +249,14 @@ int runInternals(const Args& a) {
        "scan_ms",      "graph_ms",   "search_ms",     "total_ms",     "wall_ms",        "cpu_ms",
        "astar_length", "hvg_length", "returned_input"},
       "paper_bench internals on " + a.map);
-  QuerySource source(grid, a);
+  QuerySource source(grid, a, true);  // HVG matters on long paths: the longest queries
   size_t done = 0;
   while (done < source.wanted()) {
     const std::optional<Query> q = source.next();
     if (!q) break;
     const hvg::SearchResult r = astar->search(q->s, q->g);
     if (!r.found) continue;
+    for (hvg::HvgEngine* e : engines) e->run(grid, r.path);  // warm: the timed runs are alike
     for (int t = 0; t < 2; ++t) {
       hvg::HvgResult h;
       const hvg::bench::Timing tm = hvg::bench::timed([&] { h = engines[t]->run(grid, r.path); });

@@ -3,7 +3,7 @@
 # experiment one after the other (never two timing runs at once), writes CSV under
 # bench/results/<UTC date>/ and draws the plots into docs/images/bench/.
 #   bash scripts/bench.sh [--quick] [--pairs N] [--per-map N] [--only LIST] [--no-plots]
-#     --quick      a smoke run (under 10 minutes on 2 cores): fewer queries, maps up to 4000
+#     --quick      a smoke run (under 10 minutes on 2 cores): one pair on the big maps, fewer queries
 #     --pairs N    far-apart pairs per generated map in experiments 1 and 2 (default: by size)
 #     --per-map N  scenario queries per map in experiments 3 and 4
 #     --only LIST  comma-separated subset of: size,density,cost,internals,memory,ompl
@@ -72,11 +72,11 @@ genmap() {
 
 # Query counts: far pairs per size (experiment 1), per density map (2), scenario queries per map.
 if [ $QUICK = 1 ]; then
-  SIZES="512 1000 2000 4000"; declare -A FAR=([512]=8 [1000]=4 [2000]=2 [4000]=1)
+  SIZES="512 1000 2000 4000 6000"; declare -A FAR=([512]=8 [1000]=4 [2000]=2 [4000]=1 [6000]=1)
   DENSITY_MAPS=1; DENSITY_PAIRS=5; COST_PER_MAP=3; INT_PER_MAP=1; MEM_SIZES="2000"
   OMPL_QUERIES=1; OMPL_LIMIT=0.2; CAP_MS=20000
 else
-  SIZES="512 1000 2000 4000 6000"; declare -A FAR=([512]=40 [1000]=30 [2000]=20 [4000]=12 [6000]=8)
+  SIZES="512 1000 2000 4000 6000"; declare -A FAR=([512]=40 [1000]=30 [2000]=20 [4000]=15 [6000]=10)
   DENSITY_MAPS=3; DENSITY_PAIRS=10; COST_PER_MAP=10; INT_PER_MAP=3; MEM_SIZES="2000 4000 6000"
   OMPL_QUERIES=2; OMPL_LIMIT=1; CAP_MS=60000
 fi

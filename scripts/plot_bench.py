@@ -43,6 +43,15 @@ def num(text):
     return float(text) if text not in ("", None) else math.nan
 
 
+CLASS_ORDER = ["street", "random", "room", "maze", "bg512"]
+
+
+def class_order(rows):
+    """The map classes of rows (label "class/map"), in the paper's order, then any others."""
+    seen = {r["map"].split("/")[0] for r in rows}
+    return [c for c in CLASS_ORDER if c in seen] + sorted(seen - set(CLASS_ORDER))
+
+
 def order(rows, key):
     """Distinct values of key in first-seen order (the C++ method table's order)."""
     seen = []
@@ -220,7 +229,7 @@ def main():
     rows, _ = read_rows(R("cost_*.csv"))
     if rows:
         methods = order(rows, "method")
-        classes = order([{"c": r["map"].split("/")[0]} for r in rows], "c")
+        classes = class_order(rows)
         exc, of_astar = excess_by_query(rows)
         others = [m for m in methods if m != "ANYA"]
         fig, axes = plt.subplots(1, len(classes), figsize=(3.2 * len(classes), 4.6), sharey=False)
@@ -230,6 +239,7 @@ def main():
             ax.set_title(c)
             ax.tick_params(axis="x", rotation=70, labelsize=8)
             ax.set_yscale("symlog", linthresh=0.1)
+            ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
             ax.grid(True, axis="y", alpha=0.3)
         axes[0].set_ylabel("excess length over ANYA's optimum (%, symlog)")
         fig.suptitle("Path cost over the optimum, per map class (scenario queries)")
@@ -243,7 +253,9 @@ def main():
         ax.set_xticks([k + 0.4 - w / 2 for k in range(len(classes))])
         ax.set_xticklabels(classes)
         lo = min(statistics.mean(v) for v in of_astar.values())
-        ax.set_ylim(max(0, math.floor(lo) - 1), 101)
+        hi = max(statistics.mean(v) for v in of_astar.values())
+        ax.set_ylim(max(0, math.floor(lo) - 1), math.ceil(hi) + 0.5)
+        ax.axhline(100, color="black", linewidth=0.8)
         ax.set_ylabel("mean path cost, % of A*'s")
         ax.set_title("Path cost as % of A*'s cost (the paper's measure)")
         ax.legend(fontsize=8, ncol=4)
@@ -253,7 +265,7 @@ def main():
         times = {}
         for r in measured(rows):
             times.setdefault((r["method"], r["map"].split("/")[0]), []).append(num(r["cpu_ms"]))
-        fig, axes = plt.subplots(1, len(classes), figsize=(3.4 * len(classes), 4.2))
+        fig, axes = plt.subplots(1, len(classes), figsize=(3.4 * len(classes), 4.6))
         axes = axes if len(classes) > 1 else [axes]
         for ax, c in zip(axes, classes):
             for i, m in enumerate(methods):
@@ -261,11 +273,20 @@ def main():
                     ax.scatter(statistics.mean(times[(m, c)]), statistics.mean(exc[(m, c)]),
                                marker=MARKERS[i % len(MARKERS)], s=50, label=m)
             ax.set_xscale("log")
+            ax.xaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1, 2, 5)))
+            ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+            ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+            ax.set_yscale("symlog", linthresh=0.1)
+            top = max(statistics.mean(exc[(m, c)]) for m in methods if (m, c) in exc)
+            ts = [statistics.mean(times[(m, c)]) for m in methods if (m, c) in times]
+            ax.set_xlim(min(ts) / 1.6, max(max(ts) * 1.6, min(ts) * 6))  # half a decade at least
+            ax.set_ylim(-0.01, max(0.2, top * 1.6))
+            ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
             ax.set_title(c)
             ax.set_xlabel("mean CPU ms per query (log)")
             ax.grid(True, which="both", alpha=0.3)
-        axes[0].set_ylabel("mean excess over ANYA (%)")
-        axes[-1].legend(fontsize=7, loc="upper right")
+        axes[0].set_ylabel("mean excess over ANYA (%, symlog)")
+        axes[-1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
         fig.suptitle("Cost / time trade-off per method (lower left is better)")
         written.append(save(fig, a.images, "cost_time_tradeoff.png"))
 
@@ -284,7 +305,7 @@ def main():
     # 4. HVG internals.
     rows, _ = read_rows(R("internals_*.csv"))
     if rows:
-        classes = order([{"c": r["map"].split("/")[0]} for r in rows], "c")
+        classes = class_order(rows)
         mean = lambda c, t, k: statistics.mean(num(r[k]) for r in rows
                                                if r["map"].split("/")[0] == c and r["threads"] == t)
         counts = [("vh", "|V_h|"), ("vv", "|V_v|"), ("vhvg", "|V_HVG|"), ("los_tests", "LOS tests"),
@@ -300,22 +321,23 @@ def main():
         ax1.legend(fontsize=8)
         ax1.grid(True, axis="y", alpha=0.3)
         phases = [("scan_ms", "scans + V_HVG"), ("graph_ms", "edges (LOS tests)"), ("search_ms", "graph A*")]
-        xs = []
         for j, c in enumerate(classes):
             for t, off in (("1", -0.2), ("2", 0.2)):
+                total = sum(mean(c, t, k) for k, _ in phases)
                 bottom = 0.0
                 for i, (k, label) in enumerate(phases):
-                    v = mean(c, t, k)
+                    v = 100.0 * mean(c, t, k) / total if total > 0 else 0.0
                     ax2.bar(j + off, v, 0.38, bottom=bottom, color=f"C{i}", alpha=1.0 if t == "1" else 0.55,
-                            label=f"{label}" if j == 0 and t == "1" else None)
+                            label=label if j == 0 and t == "1" else None)
                     bottom += v
+                ax2.text(j + off, 101, f"{fmt(total, 2)}", ha="center", va="bottom", fontsize=7, rotation=90)
         ax2.set_xticks(range(len(classes)))
         ax2.set_xticklabels(classes, rotation=30, fontsize=8)
-        ax2.set_yscale("log")
-        ax2.set_ylabel("ms per query (log); left bar 1 thread, right 2")
-        ax2.set_title("HVG's time per phase")
-        ax2.legend(fontsize=8)
-        ax2.grid(True, axis="y", alpha=0.3)
+        ax2.set_ylim(0, 125)
+        ax2.set_yticks(range(0, 101, 20))
+        ax2.set_ylabel("share of HVG's time (%); left bar 1 thread, right 2")
+        ax2.set_title("HVG's time per phase (total ms above each bar)")
+        ax2.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.0, 1.0))
         written.append(save(fig, a.images, "hvg_internals.png"))
         t = []
         for c in classes:
