@@ -94,7 +94,12 @@ def by_method_times(rows, methods):
     return {m: [num(r["cpu_ms"]) for r in measured(rows) if r["method"] == m] for m in methods}
 
 
-def runtime_plot(groups, xs, xlabel, title, images, name, logx):
+def mean_distance(rows):
+    ends = {(r["map"], r["query"]): (r["start"], r["goal"]) for r in rows}
+    return statistics.mean(math.dist(*(tuple(map(float, e.split())) for e in v)) for v in ends.values())
+
+
+def runtime_plot(groups, xs, xlabel, title, images, name, logx, show_distance=False):
     """groups: x -> rows. Medians with min-max bars, one line per method, log-scale y."""
     rows = [r for x in xs for r in groups[x]]
     methods = order(rows, "method")
@@ -118,7 +123,7 @@ def runtime_plot(groups, xs, xlabel, title, images, name, logx):
     if logx:
         ax.set_xscale("log")
     ax.set_xticks(xs)
-    ax.set_xticklabels([str(x) for x in xs])
+    ax.set_xticklabels([f"{x}\n(d {mean_distance(groups[x]):.0f})" if show_distance else str(x) for x in xs])
     if logx:
         ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
     ax.set_xlabel(xlabel)
@@ -136,8 +141,7 @@ def runtime_table(groups, xs, xlabel):
     for x in xs:
         t = by_method_times(groups[x], methods)
         n = len({(r["map"], r["query"]) for r in measured(groups[x])})
-        ends = {(r["map"], r["query"]): (r["start"], r["goal"]) for r in groups[x]}
-        dist = statistics.mean(math.dist(*(tuple(map(float, e.split())) for e in v)) for v in ends.values())
+        dist = mean_distance(groups[x])
         out.append([x, n, fmt(dist)] + [fmt(statistics.median(t[m])) if t[m] else "capped" for m in methods])
     return table([xlabel, "queries", "mean start-goal distance"] + [m + " (median ms)" for m in methods], out)
 
@@ -220,9 +224,10 @@ def main():
         for r in rows:
             groups.setdefault(int(re.match(r"random\d+-(\d+)-", r["map"]).group(1)), []).append(r)
         xs = sorted(groups)
-        written.append(runtime_plot(groups, xs, "blocked cells (%), 512 x 512 random maps",
-                                    "Runtime vs obstacle density (far-apart pairs; median, min-max)",
-                                    a.images, "runtime_vs_density.png", False))
+        written.append(runtime_plot(groups, xs, "blocked cells (%), 512 x 512 random maps; d = mean start-goal distance",
+                                    "Runtime vs obstacle density (median, min-max)\n"
+                                    "(at 50 % the connected pieces are small, so are the queries)",
+                                    a.images, "runtime_vs_density.png", False, show_distance=True))
         md.append("\n## 2. Runtime vs density (512 x 512)\n\n" + runtime_table(groups, xs, "density %"))
 
     # 3. Path cost.
@@ -346,7 +351,7 @@ def main():
                      [fmt(mean(c, "1", k)) for k, _ in phases] +
                      [fmt(mean(c, "1", "wall_ms")), fmt(mean(c, "2", "wall_ms"))])
         md.append("\n## 4. HVG internals (means per query, on A*'s path)\n\n" + table(
-            ["class", "queries"] + [l for _, l in counts] + [l + " ms" for _, l in phases] +
+            ["class", "queries"] + [l.replace("|", "\\|") for _, l in counts] + [l + " ms" for _, l in phases] +
             ["wall ms 1 thread", "wall ms 2 threads"], t))
 
     # 5. Memory.
