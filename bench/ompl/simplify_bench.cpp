@@ -1,7 +1,7 @@
 /* Path simplification on the same sampling-based paths over the street 512 maps: HVG against OMPL's
    reduceVertices, shortcutPath and simplifyMax (mean x-y length and time, side by side), plus the
    GridHVG planner (A* + HVG) on the same queries for reference, and how often each simplifier
-   moved the path to another homology class (see homologyChanged below, docs/benchmarks.md).
+   moved the path to another homology class (bench::homologyChanged, docs/benchmarks.md).
 
    Usage: simplify_bench [queries per map = 5] [planner time limit in s = 1] [maps dir]
                          [CSV file, one row per path and method] [planners = rrtconnect]
@@ -49,80 +49,6 @@ namespace
         int shortest = 0;  // times it gave the shortest path of all methods (within 1e-9)
         int changedClass = 0;
     };
-
-    /* One point inside each 8-connected component of blocked cells (the centre of its first cell):
-       the components are the holes of the free space, since no path passes between two blocked
-       cells that touch at a corner (docs/geometry.md). */
-    std::vector<hvg::Point> holeMarkers(const hvg::Grid &grid)
-    {
-        const int w = grid.width(), h = grid.height();
-        std::vector<char> seen(static_cast<std::size_t>(w) * h, 0);
-        std::vector<hvg::Point> markers;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x)
-            {
-                if (grid.free(x, y) || seen[static_cast<std::size_t>(y) * w + x])
-                    continue;
-                markers.push_back({x + 0.5, y + 0.5});
-                std::vector<std::pair<int, int>> stack{{x, y}};
-                seen[static_cast<std::size_t>(y) * w + x] = 1;
-                while (!stack.empty())
-                {
-                    const auto [cx, cy] = stack.back();
-                    stack.pop_back();
-                    for (int dy = -1; dy <= 1; ++dy)
-                        for (int dx = -1; dx <= 1; ++dx)
-                        {
-                            const int nx = cx + dx, ny = cy + dy;
-                            if (nx < 0 || ny < 0 || nx >= w || ny >= h || grid.free(nx, ny))
-                                continue;
-                            char &s = seen[static_cast<std::size_t>(ny) * w + nx];
-                            if (!s)
-                            {
-                                s = 1;
-                                stack.emplace_back(nx, ny);
-                            }
-                        }
-                }
-            }
-        return markers;
-    }
-
-    /* Winding number of the closed polygon `loop` around p (p on no edge: it is inside a blocked cell
-       and the polygon's edges stay in free space). */
-    int winding(const std::vector<hvg::Point> &loop, const hvg::Point &p)
-    {
-        int wn = 0;
-        for (std::size_t i = 0; i < loop.size(); ++i)
-        {
-            const hvg::Point &a = loop[i];
-            const hvg::Point &b = loop[(i + 1) % loop.size()];
-            const double cross = (b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y);
-            if (a.y <= p.y)
-            {
-                if (b.y > p.y && cross > 0)
-                    ++wn;
-            }
-            else if (b.y <= p.y && cross < 0)
-                --wn;
-        }
-        return wn;
-    }
-
-    /* Whether `after` is in another homology class than `before` (same ends): the loop `before`
-       then `after` reversed winds a non-zero number of times around some hole. This is sufficient
-       for a change of homotopy class but not necessary (a loop can wind zero times around each hole
-       and still not be contractible), so the count is a lower bound on homotopy changes. */
-    bool homologyChanged(const std::vector<hvg::Point> &before, const std::vector<hvg::Point> &after,
-                         const std::vector<hvg::Point> &holes)
-    {
-        std::vector<hvg::Point> loop(before);
-        loop.insert(loop.end(), after.rbegin(), after.rend());
-        for (const hvg::Point &hole : holes)
-            if (winding(loop, hole) != 0)
-                return true;
-        return false;
-    }
 
     ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si)
     {
@@ -206,7 +132,7 @@ int main(int argc, char **argv)
             }
             ss->setPlanner(planner);
             ss->setup();
-            const std::vector<hvg::Point> holes = holeMarkers(map->getGrid());
+            const std::vector<hvg::Point> holes = hvg::bench::holeMarkers(map->getGrid());
             const std::string mapName = std::filesystem::path(file).stem().string();
             simplifier = std::make_shared<og::PathSimplifier>(ss->getSpaceInformation());
             hvgSimplifier = std::make_shared<og::HVGPathSimplifier>(ss->getSpaceInformation());
@@ -243,7 +169,7 @@ int main(int argc, char **argv)
                     lengths.push_back(length);
                     const std::vector<hvg::Point> cells = map->cellPath(path);
                     const bool invalid = !hvg::validatePath(map->getGrid(), cells).valid();
-                    const bool changed = homologyChanged(rawCells, cells, holes);
+                    const bool changed = hvg::bench::homologyChanged(rawCells, cells, holes);
                     m.invalid += invalid ? 1 : 0;
                     m.changedClass += changed ? 1 : 0;
                     if (csv)

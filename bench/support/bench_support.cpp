@@ -169,6 +169,64 @@ std::vector<std::string> listMaps(const std::string& dir, const std::string& pre
   return maps;
 }
 
+std::vector<Point> holeMarkers(const Grid& grid) {
+  const int w = grid.width();
+  const int h = grid.height();
+  const auto index = [w](int x, int y) {
+    return static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x);
+  };
+  std::vector<uint8_t> seen(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
+  std::vector<Point> markers;
+  std::vector<std::pair<int, int>> stack;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (grid.free(x, y) || seen[index(x, y)]) continue;
+      markers.push_back({x + 0.5, y + 0.5});
+      seen[index(x, y)] = 1;
+      stack.assign(1, {x, y});
+      while (!stack.empty()) {
+        const auto [cx, cy] = stack.back();
+        stack.pop_back();
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = cx + dx;
+            const int ny = cy + dy;
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h || grid.free(nx, ny) || seen[index(nx, ny)])
+              continue;
+            seen[index(nx, ny)] = 1;
+            stack.emplace_back(nx, ny);
+          }
+      }
+    }
+  return markers;
+}
+
+namespace {
+// Winding number of the closed polygon `loop` around p (p on no edge).
+int winding(const Path& loop, const Point& p) {
+  int wn = 0;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Point& a = loop[i];
+    const Point& b = loop[(i + 1) % loop.size()];
+    const double cross = (b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y);
+    if (a.y <= p.y) {
+      if (b.y > p.y && cross > 0) ++wn;
+    } else if (b.y <= p.y && cross < 0) {
+      --wn;
+    }
+  }
+  return wn;
+}
+}  // namespace
+
+bool homologyChanged(const Path& before, const Path& after, const std::vector<Point>& holes) {
+  Path loop(before);
+  loop.insert(loop.end(), after.rbegin(), after.rend());
+  for (const Point& hole : holes)
+    if (winding(loop, hole) != 0) return true;
+  return false;
+}
+
 namespace {
 std::string firstLine(const std::string& command) {
   std::string out;

@@ -82,6 +82,18 @@ std::vector<Query> longestScenario(const std::string& scenFile, const Grid& grid
 /// The .map files of a folder whose name starts with prefix, sorted (empty if no folder).
 std::vector<std::string> listMaps(const std::string& dir, const std::string& prefix = "");
 
+/// One point inside each 8-connected component of blocked cells (the centre of its first cell in
+/// row order): the holes of the free space, since no path passes between two blocked cells that
+/// touch at a corner (docs/geometry.md).
+std::vector<Point> holeMarkers(const Grid& grid);
+
+/// Whether `after` is in another homology class than `before` (two valid paths with the same
+/// ends): the loop `before`, then `after` reversed, winds a non-zero number of times around some
+/// marker of holeMarkers. Sufficient for a change of homotopy class, not necessary (a loop can
+/// wind zero times around every hole and still not be contractible): a lower bound on changes.
+/// The winding numbers are computed in doubles (a reporting measure, not a geometric decision).
+bool homologyChanged(const Path& before, const Path& after, const std::vector<Point>& holes);
+
 /// The machine and build, as "key: value" lines: cores, CPU model, compiler, build type, UTC
 /// date, load average, git commit (HVG_GIT_COMMIT, else `git rev-parse` in the source tree).
 std::vector<std::pair<std::string, std::string>> machineDescription();
