@@ -48,24 +48,32 @@ inline bool anyBit(const uint64_t* p, const uint64_t* q, int64_t lo, int64_t hi)
   return (word(whi) & last) != 0;
 }
 
-// An exact negative test for a segment between distinct lattice vertices: true only if
-// checkSegment rejects it. An axis-parallel segment is rejected where both cells beside it are
-// blocked. Otherwise, in the frame where the segment is x-major, it crosses the minor lines at
-// m_j = am + j * major / |minor| (j = 0 .. |minor|) and between m_j and m_{j+1} lies in one open
-// strip of cells, of which it meets cells floor(m_j) .. ceil(m_{j+1}) - 1: one word-level range
-// test per strip (a row of the grid, or a column if steep), on the interior of blocked cells.
-// The m_j are stepped exactly (quotient and remainder), strips alternately from both ends, as
-// most blocked segments are blocked near an end.
-bool provablyBlocked(const Grid& grid, const Vertex& a, const Vertex& b) {
+}  // namespace
+
+// The segment between distinct lattice vertices passes checkSegment, decided on the grid's words.
+// An axis-parallel segment: false where both cells beside it are blocked, otherwise the full walk
+// (its rule at interior vertices needs both strips' neighbours). Otherwise, in the frame where the
+// segment is x-major, it crosses the minor lines at m_j = am + j * major / |minor|
+// (j = 0 .. |minor|) and between m_j and m_{j+1} lies in one open strip of cells, of which it
+// meets cells floor(m_j) .. ceil(m_{j+1}) - 1: one word-level range test per strip (a row of the
+// grid, or a column if steep) on the interior of blocked cells (kCrossesBlockedCell). Where m_j
+// is an integer (0 < j < |minor|) the segment passes through a lattice vertex, rejected when the
+// two cells it does not enter there are both blocked (a pinch, kBetweenBlockedCells). These are
+// all of checkSegment's rules for such a segment inside the map. The m_j are stepped exactly
+// (quotient and remainder), strips alternately from both ends, as most blocked segments are
+// blocked near an end.
+bool latticeSegmentClear(const Grid& grid, const Vertex& a, const Vertex& b) {
   if (a.y == b.y) {
     const int64_t lo = std::min(a.x, b.x);
     const int64_t hi = std::max(a.x, b.x) - 1;
-    return anyBit(grid.rowBits(a.y - 1), grid.rowBits(a.y), lo + 1, hi + 1);
+    if (anyBit(grid.rowBits(a.y - 1), grid.rowBits(a.y), lo + 1, hi + 1)) return false;
+    return lineOfSight(grid, a, b);
   }
   if (a.x == b.x) {
     const int64_t lo = std::min(a.y, b.y);
     const int64_t hi = std::max(a.y, b.y) - 1;
-    return anyBit(grid.columnBits(a.x - 1), grid.columnBits(a.x), lo + 1, hi + 1);
+    if (anyBit(grid.columnBits(a.x - 1), grid.columnBits(a.x), lo + 1, hi + 1)) return false;
+    return lineOfSight(grid, a, b);
   }
   int64_t am = a.x, an = a.y, bm = b.x, bn = b.y;
   const bool steep = std::abs(b.y - a.y) > std::abs(b.x - a.x);
@@ -82,12 +90,26 @@ bool provablyBlocked(const Grid& grid, const Vertex& a, const Vertex& b) {
   const int64_t step = bn > an ? 1 : -1;
   const int64_t stepQ = major / minorAbs;
   const int64_t stepR = major % minorAbs;
+  // Strip k of the frame: cells (c, k) at bit c + 1.
+  auto strip = [&](int64_t k) {
+    return steep ? grid.columnBits(static_cast<int>(k)) : grid.rowBits(static_cast<int>(k));
+  };
+  auto cellBlocked = [&](int64_t c, int64_t k) {
+    const uint64_t* bits = strip(k);
+    return ((bits[static_cast<size_t>(c + 1) >> 6] >> ((c + 1) & 63)) & 1U) != 0;
+  };
   auto blocked = [&](int64_t j, int64_t lo, int64_t hi) {
     if (lo > hi) return false;
     const int64_t k = step > 0 ? an + j : an - j - 1;  // strip j: k < minor < k + 1
-    const uint64_t* bits =
-        steep ? grid.columnBits(static_cast<int>(k)) : grid.rowBits(static_cast<int>(k));
-    return anyBit(bits, nullptr, lo + 1, hi + 1);  // bit c + 1 is cell c
+    return anyBit(strip(k), nullptr, lo + 1, hi + 1);
+  };
+  // The segment passes through lattice vertex (x, an + j * step) of the frame: going up, from
+  // cell (x - 1, y - 1) to (x, y), it is pinched by (x - 1, y) and (x, y - 1); going down, from
+  // (x - 1, y) to (x, y - 1), by (x - 1, y - 1) and (x, y).
+  auto pinched = [&](int64_t j, int64_t x) {
+    const int64_t y = an + j * step;
+    return step > 0 ? cellBlocked(x - 1, y) && cellBlocked(x, y - 1)
+                    : cellBlocked(x - 1, y - 1) && cellBlocked(x, y);
   };
   int64_t jf = 0, qf = 0, rf = 0;             // front cursor: m_jf = am + qf + rf / minorAbs
   int64_t jb = minorAbs, qb = major, rb = 0;  // back cursor
@@ -100,8 +122,9 @@ bool provablyBlocked(const Grid& grid, const Vertex& a, const Vertex& b) {
         rf -= minorAbs;
         ++qf;
       }
-      if (blocked(jf, lo, am + qf + (rf != 0) - 1)) return true;
+      if (blocked(jf, lo, am + qf + (rf != 0) - 1)) return false;
       ++jf;
+      if (rf == 0 && jf < minorAbs && pinched(jf, am + qf)) return false;
     }
     if (jf >= jb) break;
     {  // strip jb - 1, from b's end
@@ -113,19 +136,49 @@ bool provablyBlocked(const Grid& grid, const Vertex& a, const Vertex& b) {
         --qb;
       }
       --jb;
-      if (blocked(jb, am + qb, hi)) return true;
+      if (blocked(jb, am + qb, hi)) return false;
+      if (rb == 0 && jb > 0 && pinched(jb, am + qb)) return false;
     }
   }
+  return true;
+}
+
+// An exact negative test for a segment with a non-lattice end (an RRT path's s or g): true only
+// if the segment meets the interior of a blocked cell. The points a + i (b - a) / n at every half
+// cell along the major axis, alternately from both ends, are computed in doubles (within about
+// 3 ulps of the larger coordinate of the true point at that parameter: far below 1e-7 cells on
+// any map that fits in memory), so one found at least 1e-7 inside a blocked cell proves the
+// segment meets that cell's interior (checkSegment's kCrossesBlockedCell). Coordinates are
+// inside [0, W] x [0, H], so truncation is the floor.
+bool sampledBlocked(const Grid& grid, const Point& a, const Point& b) {
+  constexpr double kInside = 1e-7;
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  const double major = std::max(std::abs(dx), std::abs(dy));
+  const auto n = static_cast<int64_t>(2.0 * major) + 1;
+  if (n < 2) return false;
+  const double sx = dx / static_cast<double>(n);
+  const double sy = dy / static_cast<double>(n);
+  auto hit = [&](int64_t i) {
+    const double x = a.x + static_cast<double>(i) * sx;
+    const double y = a.y + static_cast<double>(i) * sy;
+    const auto cx = static_cast<int64_t>(x);
+    const auto cy = static_cast<int64_t>(y);
+    const double fx = x - static_cast<double>(cx);
+    const double fy = y - static_cast<double>(cy);
+    if (fx < kInside || fx > 1.0 - kInside || fy < kInside || fy > 1.0 - kInside) return false;
+    return grid.blocked(static_cast<int>(cx), static_cast<int>(cy));
+  };
+  for (int64_t lo = 1, hi = n - 1; lo <= hi; ++lo, --hi)
+    if (hit(lo) || (hi != lo && hit(hi))) return true;
   return false;
 }
 
+namespace {
+
 bool visible(const Grid& grid, const GraphVertex& a, const GraphVertex& b) {
-  if (a.isLattice && b.isLattice) {
-    const Vertex& p = a.lattice;
-    const Vertex& q = b.lattice;
-    return !provablyBlocked(grid, p, q) && lineOfSight(grid, p, q);
-  }
-  return lineOfSight(grid, a.pos, b.pos);
+  if (a.isLattice && b.isLattice) return latticeSegmentClear(grid, a.lattice, b.lattice);
+  return !sampledBlocked(grid, a.pos, b.pos) && lineOfSight(grid, a.pos, b.pos);
 }
 
 struct HeapEntry {
@@ -296,9 +349,6 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   std::vector<Region> regions = useShadows ? makeRegions(vertices) : std::vector<Region>{};
   std::vector<uint32_t> chosen;
   if (useShadows) chosen.reserve(n);
-  std::vector<uint8_t> decision(n, kSkip);
-  std::vector<double> newG(n, inf);
-  std::vector<uint32_t> target(n, 0);
 
   std::priority_queue<HeapEntry, std::vector<HeapEntry>, HeapOrder> open;
   const uint32_t startState = base[0];
@@ -306,11 +356,20 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   gval[startState] = 0.0;
   open.push({h[0], 0.0, startState});
 
-  const bool parallel = pool && pool->size() > 1 && n >= parallelThreshold;
+  // Line-of-sight tests of one expansion go to the pool when there are at least parallelTests
+  // of them (each is 0.05-1 us; a hand-off to a sleeping worker costs a few us).
+  const bool parallel = pool && pool->size() > 1;
   const size_t workers = parallel ? size_t{4} * pool->size() : 1;
-  const size_t chunk = parallel ? (n + workers - 1) / workers : n;
-  std::vector<size_t> testedPerChunk((n + chunk - 1) / chunk, 0);
-  std::vector<size_t> shadowedPerChunk((n + chunk - 1) / chunk, 0);
+  const size_t parallelTests = std::max<size_t>(1, parallelThreshold / 4);
+  // The tests of one expansion, in candidate order.
+  struct Test {
+    double g;         // g(u) + |uv|
+    uint32_t vertex;  // v
+    uint32_t state;   // v's state (its wedge for a pinch)
+    uint8_t decision;
+  };
+  std::vector<Test> tests;
+  tests.reserve(n);
   constexpr int64_t kR = ShadowTable::kRadius;
 
   double graphMicros = 0.0;
@@ -333,6 +392,8 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     const double goalG = gval[goalState];
     const double limit = std::min(bound, goalG);
     const bool limitStrict = goalG <= bound;  // equal to the goal's g cannot improve it
+    // Far above the rounding of any g, h or |uv| of this search (all at most about the bound).
+    const double margin = 1e-9 * (bound + 1.0);
     const auto t0 = Clock::now();
 
     const bool inShadow = useShadows && u.isLattice;
@@ -390,30 +451,44 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     const std::vector<uint32_t>& cand = *candidates;
     const size_t m = cand.size();
 
-    // Decide every candidate edge of u: reads shared state only, writes its own slots.
-    auto evaluate = [&](size_t lo, size_t hi) {
-      size_t tested = 0;
-      size_t hidden = 0;
-      for (size_t k = lo; k < hi; ++k) {
-        decision[k] = kSkip;
-        const size_t vi = cand[k];
+    // Filter every candidate edge of u (tangent, wedge, bounds, shadows) on this thread: cheap,
+    // and it leaves the line-of-sight tests, in candidate order.
+    tests.clear();
+    size_t hidden = 0;
+    {
+      // Local copies: the compiler cannot keep vector members in registers across the stores.
+      const uint32_t* const candAt = cand.data();
+      const double* const pxAt = px.data();
+      const double* const pyAt = py.data();
+      const double* const hAt = h.data();
+      const double* const gAt = gval.data();
+      const uint8_t* const closedAt = closed.data();
+      const uint32_t* const baseAt = base.data();
+      const GraphVertex* const vAt = vertices.data();
+      for (size_t k = 0; k < m; ++k) {
+        const size_t vi = candAt[k];
         if (vi == ui) continue;
-        const double dx = px[vi] - ux;
-        const double dy = py[vi] - uy;
+        const double dx = pxAt[vi] - ux;
+        const double dy = pyAt[vi] - uy;
         const int p = sign(dx) * sign(dy);
-        const GraphVertex& v = vertices[vi];
+        const GraphVertex& v = vAt[vi];
         if (!tangentAllows(u, p) || !tangentAllows(v, p)) continue;
         if (uWedge >= 0 && pinchWedge(u.pinchMask, dx, dy) != uWedge) continue;
-        uint32_t vState = base[vi];
+        uint32_t vState = baseAt[vi];
         if (v.pinchMask) {
           const int w = pinchWedge(v.pinchMask, -dx, -dy);
           if (w < 0) continue;
           vState += static_cast<uint32_t>(w);
         }
-        if (closed[vState]) continue;
-        const double ng = gu + std::sqrt(dx * dx + dy * dy);
-        const double f = ng + h[vi];
-        if (ng >= gval[vState] || f > limit || (limitStrict && f >= limit)) continue;
+        if (closedAt[vState]) continue;
+        // Without the square root: |uv| is well beyond the slack left below g(v) and the
+        // limit, so the exact test below would skip it too (the margin covers any rounding).
+        const double d2 = dx * dx + dy * dy;
+        const double slack = std::min(gAt[vState], limit - hAt[vi]) - gu + margin;
+        if (slack <= 0.0 || d2 > slack * slack) continue;
+        const double ng = gu + std::sqrt(d2);
+        const double f = ng + hAt[vi];
+        if (ng >= gAt[vState] || f > limit || (limitStrict && f >= limit)) continue;
         if (inShadow && v.isLattice) {
           const int64_t ix = v.lattice.x - u.lattice.x;
           const int64_t iy = v.lattice.y - u.lattice.y;
@@ -422,25 +497,25 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
             continue;
           }
         }
-        ++tested;
-        newG[k] = ng;
-        target[k] = vState;
-        decision[k] = visible(grid, u, v) ? kVisible : kBlocked;
+        tests.push_back({ng, static_cast<uint32_t>(vi), vState, kSkip});
       }
-      testedPerChunk[lo / chunk] += tested;
-      shadowedPerChunk[lo / chunk] += hidden;
+    }
+    // The tests: each writes its own slot. Spread over the pool only when there are enough of
+    // them to pay for waking a worker (a rule on the input, not on the thread count).
+    const size_t t = tests.size();
+    auto test = [&](size_t lo, size_t hi) {
+      for (size_t i = lo; i < hi; ++i)
+        tests[i].decision = visible(grid, u, vertices[tests[i].vertex]) ? kVisible : kBlocked;
     };
-    if (parallel && m >= parallelThreshold)
-      pool->parallelFor(0, m, chunk, evaluate);
+    if (parallel && t >= parallelTests)
+      pool->parallelFor(0, t, (t + workers - 1) / workers, test);
     else
-      evaluate(0, m);
+      test(0, t);
+    out.edgesTested += t;
     graphMicros += micros(t0, Clock::now());
     if (inShadow) {
-      for (size_t& t : shadowedPerChunk) {
-        shadowSaved += t;
-        out.shadowed += t;
-        t = 0;
-      }
+      shadowSaved += hidden;
+      out.shadowed += hidden;
       if (shadowExpansions == kTrialExpansions &&
           shadowSaved < kMinSavedPerExpansion * kTrialExpansions) {
         useShadows = false;
@@ -448,19 +523,16 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
       }
     }
 
-    for (size_t k = 0; k < m; ++k) {
-      if (decision[k] != kVisible) continue;
+    for (const Test& e : tests) {
+      if (e.decision != kVisible) continue;
       ++out.edgesKept;
-      const uint32_t vs = target[k];
-      const size_t vi = cand[k];
-      if (newG[k] < gval[vs]) {
-        gval[vs] = newG[k];
-        parent[vs] = uState;
-        open.push({newG[k] + h[vi], newG[k], vs});
+      if (e.g < gval[e.state]) {
+        gval[e.state] = e.g;
+        parent[e.state] = uState;
+        open.push({e.g + h[e.vertex], e.g, e.state});
       }
     }
   }
-  for (size_t t : testedPerChunk) out.edgesTested += t;
   out.graphMicros = graphMicros;
   out.searchMicros = std::max(0.0, micros(searchStart, Clock::now()) - graphMicros);
 

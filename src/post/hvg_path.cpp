@@ -83,22 +83,31 @@ double crossingAt(FramePoint a, FramePoint b, int64_t k, int64_t pos2) {
 // kMaxSeenBits, so memory grows with the distinct crossings, not with the path's length.
 std::vector<LineCrossing> crossings(const Path& path, bool horizontal) {
   std::vector<LineCrossing> out;
+  if (path.empty()) return out;
   auto frame = [&](const Point& p) {
     return horizontal ? FramePoint{p.x, p.y} : FramePoint{p.y, p.x};
   };
-  double uMax = 0.0;
-  double vMax = 0.0;
+  // The bitmap covers the path's bounding box only (a short path far from the origin zeroes a
+  // few words, not the map's).
+  double uMin = frame(path.front()).u, uMax = uMin;
+  double vMin = frame(path.front()).v, vMax = vMin;
   for (const Point& p : path) {
+    uMin = std::min(uMin, frame(p).u);
     uMax = std::max(uMax, frame(p).u);
+    vMin = std::min(vMin, frame(p).v);
     vMax = std::max(vMax, frame(p).v);
   }
-  const auto width2 = static_cast<uint64_t>(2 * std::floor(uMax) + 2);  // pos2 in [0, width2)
-  const auto lines = static_cast<uint64_t>(std::floor(vMax) + 1);
+  const auto uLo = static_cast<int64_t>(std::floor(uMin));
+  const auto vLo = static_cast<int64_t>(std::floor(vMin));
+  // pos2 - 2 uLo in [0, width2), line - vLo in [0, lines)
+  const auto width2 = static_cast<uint64_t>(2 * (static_cast<int64_t>(std::floor(uMax)) - uLo) + 2);
+  const auto lines = static_cast<uint64_t>(static_cast<int64_t>(std::floor(vMax)) - vLo + 1);
   const bool dedupe = lines * width2 <= kMaxSeenBits;
   std::vector<uint64_t> seen(dedupe ? (lines * width2 + 63) / 64 : 0, 0);
   auto add = [&](int64_t line, int64_t pos2, double u) {
     if (dedupe) {
-      const uint64_t bit = static_cast<uint64_t>(line) * width2 + static_cast<uint64_t>(pos2);
+      const uint64_t bit =
+          static_cast<uint64_t>(line - vLo) * width2 + static_cast<uint64_t>(pos2 - 2 * uLo);
       if ((seen[bit >> 6] >> (bit & 63)) & 1U) return;
       seen[bit >> 6] |= uint64_t{1} << (bit & 63);
     }

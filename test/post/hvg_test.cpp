@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../../src/post/hvg_internal.h"
 #include "hvg/domain/lattice_moves.h"
 #include "hvg/geometry/line_of_sight.h"
 #include "hvg/geometry/path_validator.h"
@@ -215,6 +216,81 @@ TEST(HvgScan, WordScanMatchesNaiveScanOnRandomGrids) {
     }
   }
   EXPECT_GT(checked, 100000U);
+}
+
+// The graph's word-level segment test gives checkSegment's answer on every pair of lattice
+// vertices of small random grids (pinches, borders, axis-parallel runs, diagonals through
+// vertices), and on random long pairs of larger ones.
+TEST(HvgGraph, LatticeSegmentTestMatchesCheckSegment) {
+  size_t checked = 0;
+  size_t clear = 0;
+  for (int size : {3, 9, 17}) {
+    for (double density : {0.1, 0.3, 0.5}) {
+      const Grid g = test::randomGrid(size, size + 2, density, 77 + size);
+      for (int ay = 0; ay <= g.height(); ++ay)
+        for (int ax = 0; ax <= g.width(); ++ax)
+          for (int by = 0; by <= g.height(); ++by)
+            for (int bx = 0; bx <= g.width(); ++bx) {
+              const Vertex a{ax, ay};
+              const Vertex b{bx, by};
+              if (a == b) continue;
+              const bool expected = lineOfSight(g, a, b);
+              ASSERT_EQ(detail::latticeSegmentClear(g, a, b), expected)
+                  << size << " " << density << " (" << ax << "," << ay << ")-(" << bx << "," << by
+                  << ")";
+              ++checked;
+              clear += expected;
+            }
+    }
+  }
+  std::mt19937 rng(5);
+  for (double density : {0.02, 0.1, 0.4}) {
+    const Grid g = test::randomGrid(300, 200, density, 9);
+    std::uniform_int_distribution<int> x(0, g.width());
+    std::uniform_int_distribution<int> y(0, g.height());
+    for (int i = 0; i < 20000; ++i) {
+      const Vertex a{x(rng), y(rng)};
+      const Vertex b{x(rng), y(rng)};
+      if (a == b) continue;
+      const bool expected = lineOfSight(g, a, b);
+      ASSERT_EQ(detail::latticeSegmentClear(g, a, b), expected)
+          << density << " (" << a.x << "," << a.y << ")-(" << b.x << "," << b.y << ")";
+      ++checked;
+      clear += expected;
+    }
+  }
+  EXPECT_GT(checked, 200000U);
+  EXPECT_GT(clear, 10000U);  // both answers are exercised
+}
+
+// The sampled pre-test for segments with a non-lattice end only ever rejects segments that
+// checkSegment rejects, and it rejects most of the blocked ones.
+TEST(HvgGraph, SampledPreTestOnlyRejectsBlockedSegments) {
+  std::mt19937 rng(11);
+  size_t blocked = 0;
+  size_t caught = 0;
+  for (double density : {0.05, 0.2, 0.4}) {
+    const Grid g = test::randomGrid(120, 90, density, 21);
+    std::uniform_real_distribution<double> x(0.0, g.width());
+    std::uniform_real_distribution<double> y(0.0, g.height());
+    std::uniform_int_distribution<int> ix(0, g.width());
+    std::uniform_int_distribution<int> iy(0, g.height());
+    for (int i = 0; i < 20000; ++i) {
+      // Cell centres (as OMPL paths give), arbitrary points and lattice points mixed.
+      const Point a = i % 3 == 0 ? Point{std::floor(x(rng)) + 0.5, std::floor(y(rng)) + 0.5}
+                                 : Point{x(rng), y(rng)};
+      const Point b = i % 2 == 0 ? Point{static_cast<double>(ix(rng)), static_cast<double>(iy(rng))}
+                                 : Point{x(rng), y(rng)};
+      const bool sightless = !lineOfSight(g, a, b);
+      const bool rejected = detail::sampledBlocked(g, a, b);
+      ASSERT_TRUE(!rejected || sightless)
+          << density << " (" << a.x << "," << a.y << ")-(" << b.x << "," << b.y << ")";
+      blocked += sightless;
+      caught += rejected;
+    }
+  }
+  EXPECT_GT(blocked, 10000U);
+  EXPECT_GT(caught, blocked * 9 / 10);
 }
 
 TEST(HvgScan, HandMade) {
