@@ -5,17 +5,6 @@ namespace hvg {
 namespace {
 // True on a pool's worker threads and on a caller while it runs chunks: nested calls run inline.
 thread_local bool tInsidePool = false;
-
-// About 0.1-0.3 ms of spinning before a thread blocks on a condition variable.
-constexpr int kSpins = 1 << 14;
-
-void cpuRelax() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#else
-  std::this_thread::yield();
-#endif
-}
 }  // namespace
 
 ThreadPool::ThreadPool(unsigned threads) {
@@ -39,8 +28,6 @@ void ThreadPool::workerLoop() {
   tInsidePool = true;
   unsigned long long seen = 0;
   while (true) {
-    for (int i = 0; i < kSpins && generation_.load(std::memory_order_acquire) == seen; ++i)
-      cpuRelax();
     std::unique_lock<std::mutex> lock(mutex_);
     wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
     if (stop_) return;
@@ -106,7 +93,6 @@ void ThreadPool::parallelFor(size_t begin, size_t end, size_t chunk,
   work(job);
   tInsidePool = false;
   std::exception_ptr error;
-  for (int i = 0; i < kSpins && busyWorkers_.load(std::memory_order_acquire) != 0; ++i) cpuRelax();
   {
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [&] { return busyWorkers_ == 0; });

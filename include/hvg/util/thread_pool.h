@@ -1,7 +1,8 @@
 // A fixed pool of worker threads with a blocking parallel-for. The threads are created once, in
 // the constructor, and reused by every call; the calling thread takes part in the work. Idle
-// workers spin briefly before they sleep, so jobs that come microseconds apart (one per A*
-// expansion) do not each pay for a wake-up.
+// workers sleep on a condition variable (they never spin: a spinning worker takes a core from the
+// caller or from other processes), so callers fan out only jobs large enough to pay for a wake-up
+// (docs/concurrency.md).
 #pragma once
 
 #include <atomic>
