@@ -25,6 +25,7 @@ set(HVG_POST_SOURCES
     post/greedy.cpp
     post/hvg.cpp
     post/hvg_graph.cpp
+    post/hvg_plus.cpp
     post/hvg_path.cpp
     post/hvg_scan.cpp
     post/hvg_shadow.cpp

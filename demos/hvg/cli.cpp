@@ -75,7 +75,7 @@ std::vector<std::string> plannerNames() {
 }
 
 std::vector<std::string> postNames() {
-  std::vector<std::string> names{"none", "hvg"};
+  std::vector<std::string> names{"none", "hvg", "hvgplus"};
 #ifdef HVG_CLI_HAVE_GREEDY
   names.push_back("greedy");
 #endif
@@ -149,6 +149,10 @@ PostProcessor::PostProcessor(std::string name, unsigned threads, bool recordGrap
       options.recordGraph = true;
       recorder_ = std::make_unique<HvgEngine>(options);
     }
+  } else if (name_ == "hvgplus") {
+    HvgOptions options;
+    options.threads = threads;
+    plus_ = std::make_unique<HvgPlus>(options);
   }
 }
 
@@ -159,8 +163,8 @@ PostOutcome PostProcessor::run(const Grid& grid, const LatticePath& path) {
     return out;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  if (engine_) {
-    HvgResult r = engine_->run(grid, path);
+  if (engine_ || plus_) {
+    HvgResult r = plus_ ? plus_->run(grid, path) : engine_->run(grid, path);
     out.micros = elapsedMicros(t0);
     out.isHvg = true;
     out.path = std::move(r.path);

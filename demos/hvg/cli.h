@@ -14,6 +14,7 @@
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
 #include "hvg/post/hvg.h"
+#include "hvg/post/hvg_plus.h"
 #include "hvg/search/grid_search.h"
 
 namespace hvg::cli {
@@ -37,7 +38,7 @@ void checkQueryPoint(const Grid& grid, const Vertex& v, const std::string& optio
 
 /// Planner names accepted by --planner (hvg::searchNames()).
 std::vector<std::string> plannerNames();
-/// Post-processor names accepted by --post: none, hvg, greedy, stringpull.
+/// Post-processor names accepted by --post: none, hvg, hvgplus, greedy, stringpull.
 std::vector<std::string> postNames();
 /// Throw UsageError listing the valid names if name is not one of them.
 void checkPlannerName(const std::string& name);
@@ -84,6 +85,7 @@ class PostProcessor {
   std::string name_;
   std::unique_ptr<HvgEngine> engine_;    // timed, records nothing
   std::unique_ptr<HvgEngine> recorder_;  // when the graph is wanted: a second, untimed run
+  std::unique_ptr<HvgPlus> plus_;        // hvgplus (its own HVG engine)
 };
 
 /// The shortest decimal text that reads back as exactly x ("nan", "inf" for those).

@@ -18,6 +18,7 @@
 
 #include "hvg/geometry/line_of_sight.h"
 #include "hvg/geometry/path_validator.h"
+#include "hvg/post/hvg_plus.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"
 
@@ -219,12 +220,18 @@ namespace ompl
                 [this](const std::string &v)
                 {
                     bool b = false;
-                    if (!parseBool(v, b))
+                    if (v == "hvgplus")
+                        b = true;
+                    else if (!parseBool(v, b))
                         return false;
                     setPostProcess(b);
+                    setHvgPlus(v == "hvgplus");
                     return true;
                 },
-                [this] { return std::string(postProcess_ ? "1" : "0"); }, "0,1", "0, 1, false or true"));
+                [this] {
+                    return std::string(!postProcess_ ? "0" : hvgPlus_ ? "hvgplus" : "1");
+                },
+                "0,1,hvgplus", "0, 1, false, true or hvgplus"));
         }
 
         GridHVG::~GridHVG()
@@ -258,7 +265,10 @@ namespace ompl
                                 " threads requested; the range is 0 (one per hardware thread) to " +
                                 std::to_string(base::GridMap::MAX_THREADS));
             if (threads != threads_)
+            {
                 engine_.reset();
+                plus_.reset();
+            }
             threads_ = threads;
         }
 
@@ -399,11 +409,17 @@ namespace ompl
             bool tautened = false;
             if (postProcess_ && !ptc)
             {
-                if (!engine_)
+                if (!engine_ && !hvgPlus_)
                     engine_ = base::GridMap::makeEngine(threads_, true);
+                if (!plus_ && hvgPlus_)
+                {
+                    hvg::HvgOptions options;  // threads_ is checked by setThreads()
+                    options.threads = threads_;
+                    plus_ = std::make_unique<hvg::HvgPlus>(options);
+                }
                 try
                 {
-                    hvg::HvgResult result = engine_->run(grid, gridPath);
+                    hvg::HvgResult result = hvgPlus_ ? plus_->run(grid, gridPath) : engine_->run(grid, gridPath);
                     lastStats_ = result.stats;
                     if (result.path.size() >= 2)
                     {

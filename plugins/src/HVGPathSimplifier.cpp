@@ -31,7 +31,10 @@ namespace ompl
                                 " threads requested; the range is 0 (one per hardware thread) to " +
                                 std::to_string(base::GridMap::MAX_THREADS));
             if (threads != threads_)
+            {
                 engine_.reset();
+                plus_.reset();
+            }
             threads_ = threads;
         }
 
@@ -56,7 +59,15 @@ namespace ompl
             return changed;
         }
 
-        bool HVGPathSimplifier::tauten(PathGeometric &path, std::vector<base::State *> &removed)
+        bool HVGPathSimplifier::hvgPlus(PathGeometric &path)
+        {
+            std::vector<base::State *> removed;
+            const bool changed = tauten(path, removed, true);
+            release(removed, freeStates());
+            return changed;
+        }
+
+        bool HVGPathSimplifier::tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus)
         {
             const base::GridMapPtr map = getGridMap();
             if (!map)
@@ -90,12 +101,19 @@ namespace ompl
                 return false;
             }
 
-            if (!engine_)
+            if (!engine_ && !plus)
                 engine_ = base::GridMap::makeEngine(threads_, false);  // validated above, with the message
+            if (!plus_ && plus)
+            {
+                hvg::HvgOptions options;  // threads_ is checked by setThreads()
+                options.threads = threads_;
+                options.validateInput = false;
+                plus_ = std::make_unique<hvg::HvgPlus>(options);
+            }
             hvg::HvgResult result;
             try
             {
-                result = engine_->run(grid, input);
+                result = plus ? plus_->run(grid, input) : engine_->run(grid, input);
             }
             catch (const hvg::Error &e)
             {
@@ -103,7 +121,7 @@ namespace ompl
                 return false;
             }
             lastStats_ = result.stats;
-            if (result.stats.returnedInput || result.path.size() < 2 || result.path == input)
+            if ((result.stats.returnedInput && !plus) || result.path.size() < 2 || result.path == input)
                 return false;
 
             const hvg::PathCheck after = map->writeCellPath(*si_, path, result.path, removed);

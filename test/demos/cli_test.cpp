@@ -279,7 +279,7 @@ TEST_F(CliTest, PlanJsonHasAValidShortPath) {
   const std::string map = writeSmallMap();
   const Grid grid = gridFromRows(smallRows());
   for (const std::string planner : {"astar", "wastar", "jps", "theta", "lazytheta", "anya"}) {
-    for (const std::string post : {"none", "hvg", "greedy", "stringpull"}) {
+    for (const std::string post : {"none", "hvg", "hvgplus", "greedy", "stringpull"}) {
       if (post == "stringpull" && anyAngle(planner)) continue;  // a usage error, tested below
       const CliRun r = hvg({"plan", "--map", map, "--start", "0,7", "--goal", "11,1", "--planner",
                             planner, "--post", post, "--json", "--threads", "2"});
@@ -301,7 +301,7 @@ TEST_F(CliTest, PlanJsonHasAValidShortPath) {
       EXPECT_NEAR(j.at("search").at("length").get<double>(), pathLength(gridPath), 1e-9);
       EXPECT_LE(pathLength(path), pathLength(gridPath) + 1e-9);
       EXPECT_TRUE(j.at("valid").get<bool>());
-      if (post == "hvg") {
+      if (post == "hvg" || post == "hvgplus") {
         const auto& h = j.at("postprocessing").at("hvg");
         EXPECT_GT(h.at("graph_vertices").get<int>(), 0);
         EXPECT_GE(h.at("scan_micros").get<double>(), 0.0);
@@ -380,7 +380,7 @@ TEST_F(CliTest, ScenCsvAndPathsAgreeAndAreValid) {
   const std::string scen = writeSmallScen();
   const Grid grid = gridFromRows(smallRows());
   for (const std::string planner : {"astar", "jps", "anya"}) {
-    for (const std::string post : {"none", "hvg", "greedy", "stringpull"}) {
+    for (const std::string post : {"none", "hvg", "hvgplus", "greedy", "stringpull"}) {
       if (post == "stringpull" && anyAngle(planner)) continue;
       const CliRun r =
           hvg({"scen", "--map", map, "--scen", scen, "--planner", planner, "--post", post, "--csv",
@@ -469,6 +469,36 @@ TEST_F(CliTest, ScenOnASharedStreetMap) {
     EXPECT_LE(rows[i].number("final_length"), rows[i].number("grid_length") + 1e-9) << i;
     EXPECT_GE(rows[i].number("final_length") + 1e-9, distance(paths[i].front(), paths[i].back()));
   }
+}
+
+// --post hvgplus on a street map: per query never longer than --post hvg, never shorter than
+// ANYA's optimum, and shorter than HVG on some queries.
+TEST_F(CliTest, ScenHvgPlusIsBetweenTheOptimumAndHvg) {
+  if (!test::haveSharedMaps()) GTEST_SKIP() << "no shared maps at " << test::sharedMapsDir();
+  const std::string map = test::sharedMapsDir() + "/street/256/Berlin_0_256.map";
+  auto lengths = [&](const std::string& planner, const std::string& post) {
+    const CliRun r = hvg({"scen", "--map", map, "--scen", map + ".scen", "--limit", "300",
+                          "--planner", planner, "--post", post, "--csv", file("out.csv").string()});
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::vector<std::string> header;
+    std::vector<double> out;
+    for (const CsvRow& row : parseCsv(readText(file("out.csv")), &header))
+      out.push_back(row.number("final_length"));
+    return out;
+  };
+  const std::vector<double> hvgLengths = lengths("jps", "hvg");
+  const std::vector<double> plus = lengths("jps", "hvgplus");
+  const std::vector<double> optimum = lengths("anya", "none");
+  ASSERT_EQ(plus.size(), 300u);
+  ASSERT_EQ(hvgLengths.size(), plus.size());
+  ASSERT_EQ(optimum.size(), plus.size());
+  size_t shorter = 0;
+  for (size_t i = 0; i < plus.size(); ++i) {
+    EXPECT_LE(plus[i], hvgLengths[i] + 1e-9) << i;
+    EXPECT_GE(plus[i], optimum[i] - 1e-9) << i;
+    shorter += plus[i] < hvgLengths[i] - 1e-9;
+  }
+  EXPECT_GT(shorter, 0u);
 }
 
 // ---------------------------------------------------------------- gen

@@ -6,3 +6,5 @@ hvg_warnings(hvg_exact)
 
 hvg_add_test(exact_test LABEL exact SOURCES exact_test.cpp
              LIBS hvg_exact hvg_property_support)
+hvg_add_test(hvg_plus_exact_test LABEL exact SOURCES hvg_plus_exact_test.cpp
+             LIBS hvg_exact hvg_property_support)

@@ -200,8 +200,20 @@ TEST_F(PlannerHand, BadParameterValuesReturnFalseAndChangeNothing) {
     EXPECT_EQ(q.planner->getThreads(), 2u);
   }
   EXPECT_THROW(q.planner->setThreads(4000000000u), ompl::Exception);
-  for (const char* bad : {"2", "yes", ""}) EXPECT_FALSE(params.setParam("post_process", bad));
+  for (const char* bad : {"2", "yes", "", "HVGPLUS", "hvgplus "})
+    EXPECT_FALSE(params.setParam("post_process", bad)) << bad;
   EXPECT_TRUE(q.planner->getPostProcess());
+  EXPECT_FALSE(q.planner->getHvgPlus());
+  EXPECT_TRUE(params.setParam("post_process", "hvgplus"));
+  EXPECT_TRUE(q.planner->getPostProcess());
+  EXPECT_TRUE(q.planner->getHvgPlus());
+  std::string post;
+  EXPECT_TRUE(params.getParam("post_process", post));
+  EXPECT_EQ(post, "hvgplus");
+  EXPECT_FALSE(params.setParam("post_process", "bogus"));
+  EXPECT_TRUE(q.planner->getHvgPlus());
+  EXPECT_TRUE(params.setParam("post_process", "1"));  // plain HVG again
+  EXPECT_FALSE(q.planner->getHvgPlus());
   EXPECT_TRUE(params.setParam("post_process", "false"));
   EXPECT_FALSE(q.planner->getPostProcess());
   std::string value;
@@ -210,6 +222,31 @@ TEST_F(PlannerHand, BadParameterValuesReturnFalseAndChangeNothing) {
   // The rejected values left a planner that solves.
   setStartGoal(map, q.ss, {0, 5}, {8, 5});
   EXPECT_EQ(q.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+// post_process = hvgplus: below an island the grid path's class (JPS) is the long one on this
+// map; hvgplus returns the optimum (ANYA's length), plain HVG stays in the long class.
+TEST(PlannerPlus, PostProcessHvgPlusLeavesTheGridPathsClass) {
+  auto map = std::make_shared<ob::GridMap>(
+      hvg::gridFromRows({"..........", "..........", "...@@@@...", "...@@@@...", "...@@@@...",
+                         "...@@@@...", "..........", ".........."}));
+  const hvg::Vertex s{0, 3}, g{10, 5};
+  auto anya = hvg::makeSearch("anya", map->getGrid());
+  const double optimum = anya->search(s, g).length;
+  double lengths[2];
+  for (int plus = 0; plus < 2; ++plus) {
+    Query q = makeQuery(map, og::GRID_SPACE_REAL_VECTOR_2);
+    ASSERT_TRUE(q.planner->params().setParam("post_process", plus ? "hvgplus" : "true"));
+    ASSERT_TRUE(q.planner->params().setParam("search", "astar"));
+    setStartGoal(map, q.ss, hvg::toPoint(s), hvg::toPoint(g));
+    ASSERT_EQ(q.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const og::PathGeometric& path = q.ss->getSolutionPath();
+    EXPECT_TRUE(hvg::validatePath(map->getGrid(), map->cellPath(path)).valid());
+    lengths[plus] = map->planarLength(path);
+    EXPECT_GE(lengths[plus], optimum - 1e-9);
+  }
+  EXPECT_LE(lengths[1], lengths[0] + 1e-9);
+  EXPECT_NEAR(lengths[1], optimum, 1e-9);
 }
 
 TEST_F(PlannerHand, AGridEditedInPlaceGetsANewSearch) {

@@ -355,6 +355,39 @@ TEST_F(SimplifierHand, FreeStatesFalseIsHonouredWithShortcutsToo) {
   EXPECT_TRUE(freeing.hvg(other) == false);
 }
 
+// hvgPlus() on a path below an island: hvg() keeps the long class below, hvgPlus() takes the
+// short one above; with freeStates(false) the dropped states are the caller's.
+TEST(SimplifierPlus, LeavesTheClassAndHonoursFreeStates) {
+  auto map = std::make_shared<ob::GridMap>(
+      hvg::gridFromRows({"..........", "....@@....", "....@@....", "....@@....", "....@@....",
+                         "....@@....", "..........", ".........."}));
+  auto ss = og::makeGridSimpleSetup(map);
+  const std::vector<hvg::Point> below = {{1.5, 2.5}, {1.5, 7.5}, {8.5, 7.5}, {8.5, 2.5}};
+  og::HVGPathSimplifier simplifier(ss->getSpaceInformation());
+  og::PathGeometric plain = makePath(map, ss, below);
+  ASSERT_TRUE(simplifier.hvg(plain));
+  const double hvgLength = map->planarLength(plain);
+  // Round (4, 6) and (6, 6) below; round (4, 1) and (6, 1) above.
+  EXPECT_NEAR(hvgLength, 2 * hvg::distance(hvg::Point{1.5, 2.5}, hvg::Point{4, 6}) + 2, 1e-9);
+  simplifier.freeStates(false);
+  og::PathGeometric path = makePath(map, ss, below);
+  KeptStates kept(ss->getSpaceInformation(), path);
+  ASSERT_TRUE(simplifier.hvgPlus(path));
+  const double above = 2 * hvg::distance(hvg::Point{1.5, 2.5}, hvg::Point{4, 1}) + 2;
+  EXPECT_NEAR(map->planarLength(path), above, 1e-9);
+  EXPECT_LT(map->planarLength(path), hvgLength - 1);
+  EXPECT_TRUE(hvg::validatePath(map->getGrid(), map->cellPath(path)).valid());
+  EXPECT_EQ(path.getStates().front(), kept.states.front());  // the ends are the input's objects
+  EXPECT_EQ(path.getStates().back(), kept.states.back());
+  EXPECT_EQ(kept.checkAndFreeDropped(path), 2);  // the two intermediate states
+  EXPECT_GT(simplifier.getLastHvgStats().graphVertices, 0u);
+  EXPECT_FALSE(simplifier.hvgPlus(path));  // already optimal: unchanged
+  // An invalid input is left untouched, as by hvg().
+  og::PathGeometric through = makePath(map, ss, {{1.5, 2.5}, {8.5, 2.5}});
+  EXPECT_FALSE(simplifier.hvgPlus(through));
+  EXPECT_EQ(through.getStateCount(), 2u);
+}
+
 TEST_F(SimplifierHand, CoordinatesBeyondXyAreInterpolatedByArcLength) {
   // RealVector(3): z goes from 5 at the start to 6 at the goal along the tautened path.
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "hvg/geometry/length.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
 #include "path_gen.h"
@@ -23,12 +24,22 @@ HvgOptions engineOptions(unsigned threads) {
   return o;
 }
 
+HvgPlusOptions narrowCorridor() {
+  HvgPlusOptions o;
+  o.corridor = 1;
+  o.tile = 1;
+  return o;
+}
+
 }  // namespace
 
 Engines::Engines()
     : one(engineOptions(1)),
       two(engineOptions(2)),
       eight(engineOptions(8)),
+      plusOne(engineOptions(1)),
+      plusEight(engineOptions(8)),
+      plusNarrow(engineOptions(1), narrowCorridor()),
       watchdog(std::chrono::seconds(60)) {}
 
 std::string PropertyStats::summary() const {
@@ -37,7 +48,7 @@ std::string PropertyStats::summary() const {
   os << "instances " << instances << " (unreachable skipped " << unreachable << "), paths " << paths
      << ", failures " << failures << ", HVG < homotopic " << hvgShorter << ", HVG == global "
      << hvgOptimal << ", HVG in another class " << hvgOtherClass << ", class undecided "
-     << wordUndecided;
+     << wordUndecided << ", hvgplus < HVG " << plusShorter << ", hvgplus == global " << plusOptimal;
   if (ratioCount)
     os << ", mean HVG/global " << sumHvgOverGlobal / ratioCount << ", mean homotopic/global "
        << sumHomOverGlobal / ratioCount << ", mean input/global "
@@ -61,7 +72,7 @@ std::string checkPath(const Grid& grid, const Path& path, const exact::ExactPath
   }
   std::ostringstream why;
   exact::ExactPath hom;
-  HvgResult r1, r2, r8;
+  HvgResult r1, r2, r8, p1, p8, pn;
   try {
     hom = homotopic.shortest(path);
   } catch (const Error& e) {
@@ -73,6 +84,13 @@ std::string checkPath(const Grid& grid, const Path& path, const exact::ExactPath
     r8 = engines.eight.run(grid, path);
   } catch (const Error& e) {
     why << "HVG threw: " << e.what() << "\n";
+  }
+  try {
+    p1 = engines.plusOne.run(grid, path);
+    p8 = engines.plusEight.run(grid, path);
+    pn = engines.plusNarrow.run(grid, path);
+  } catch (const Error& e) {
+    why << "hvgplus threw: " << e.what() << "\n";
   }
   engines.watchdog.done();
   const double len = pathLength(path);
@@ -89,6 +107,19 @@ std::string checkPath(const Grid& grid, const Path& path, const exact::ExactPath
     if (!(global.length <= r1.length + kTol)) why << "HVG shorter than the global optimum\n";
     if (!(r1.length <= hom.length + kTol)) why << "HVG longer than the homotopic optimum\n";
     if (!(hom.length <= len + kTol)) why << "homotopic optimum longer than the input\n";
+    // hvgplus: valid, the input's ends, never longer than HVG (exactly), never below the optimum.
+    for (const HvgResult* p : {&p1, &pn}) {
+      const char* which = p == &p1 ? "hvgplus" : "hvgplus (corridor 1)";
+      if (!validatePath(grid, p->path).valid() || !exact::pathValid(grid, p->path, &exactWhy))
+        why << which << " path invalid: " << exactWhy << "\n";
+      if (p->path.empty() || p->path.front() != path.front() || p->path.back() != path.back())
+        why << which << " path does not join the input's ends exactly\n";
+      if (!isNotLonger(p->path, r1.path)) why << which << " longer than HVG\n";
+      if (!(global.length <= p->length + kTol))
+        why << which << " shorter than the global optimum\n";
+      if (std::abs(p->length - pathLength(p->path)) > kTol) why << which << " length misreported\n";
+    }
+    if (p1.path != p8.path) why << "hvgplus differs between 1 and 8 threads\n";
     if (!(global.length <= hom.length + kTol)) why << "homotopic optimum below the global one\n";
     // The oracle itself, checked independently: valid, same ends, same class as the input.
     if (!exact::pathValid(grid, hom.path, &exactWhy) || !validatePath(grid, hom.path).valid())
@@ -117,12 +148,16 @@ std::string checkPath(const Grid& grid, const Path& path, const exact::ExactPath
        << "\nP = " << pathText(path) << "  (length " << len << ")"
        << "\nHVG(1) = " << pathText(r1.path) << "  (length " << r1.length << ")"
        << "\nHVG(2) = " << pathText(r2.path) << "\nHVG(8) = " << pathText(r8.path)
+       << "\nhvgplus = " << pathText(p1.path) << "  (length " << p1.length << ")"
+       << "\nhvgplus (corridor 1) = " << pathText(pn.path) << "  (length " << pn.length << ")"
        << "\nhomotopic = " << pathText(hom.path) << "  (length " << hom.length << ")"
        << "\nglobal = " << pathText(global.path) << "  (length " << global.length << ")\n";
     return os.str();
   }
   if (r1.length < hom.length - kTol) ++stats.hvgShorter;
   if (r1.length <= global.length + kTol) ++stats.hvgOptimal;
+  if (p1.length < r1.length - kTol) ++stats.plusShorter;
+  if (p1.length <= global.length + kTol) ++stats.plusOptimal;
   if (global.length > 0) {
     stats.sumHvgOverGlobal += r1.length / global.length;
     stats.sumHomOverGlobal += hom.length / global.length;

@@ -9,6 +9,7 @@
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
 #include "hvg/post/hvg.h"
+#include "hvg/post/hvg_plus.h"
 #include "watchdog.h"
 
 namespace hvg::test {
@@ -22,6 +23,8 @@ struct PropertyStats {
   size_t hvgOptimal = 0;     ///< HVG equal to the global optimum
   size_t hvgOtherClass = 0;  ///< HVG path in another homotopy class than the input
   size_t wordUndecided = 0;  ///< a path point on an obstacle ray: classes not compared
+  size_t plusShorter = 0;    ///< hvgplus strictly shorter than HVG
+  size_t plusOptimal = 0;    ///< hvgplus equal to the global optimum
   size_t failures = 0;
   double sumHvgOverGlobal = 0;  ///< over paths with a positive global length
   double sumHomOverGlobal = 0;
@@ -30,13 +33,18 @@ struct PropertyStats {
   std::string summary() const;
 };
 
-/// The three engines (1, 2 and 8 threads; the parallel ones with no serial threshold), and a
-/// watchdog that prints the instance and aborts if a check hangs (limit 60 s).
+/// The three engines (1, 2 and 8 threads; the parallel ones with no serial threshold), hvgplus
+/// with its default (automatic) corridor on 1 and 8 threads and with the narrowest corridor
+/// (radius 1, no tiles), and a watchdog that prints the instance and aborts if a check hangs
+/// (limit 60 s).
 struct Engines {
   Engines();
   HvgEngine one;
   HvgEngine two;
   HvgEngine eight;
+  HvgPlus plusOne;
+  HvgPlus plusEight;
+  HvgPlus plusNarrow;
   Watchdog watchdog;
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hvg/post/hvg.h"
+#include "hvg/post/hvg_plus.h"
 #include "hvg/search/grid_search.h"
 #include "hvg_ompl/GridMap.h"
 
@@ -37,8 +38,10 @@ namespace ompl
             the allowed range, for a bad value): \e search (one of "astar", "wastar", "jps",
             "theta", "lazytheta", "anya", the names of hvg::searchNames()), \e weight (of wastar,
             a finite number >= 1), \e threads (of the HVG engine, 0 = one per hardware thread, at
-            most base::GridMap::MAX_THREADS) and \e post_process (run HVG, or return the grid
-            path).
+            most base::GridMap::MAX_THREADS) and \e post_process ("1" or "true": run HVG; "0" or
+            "false": return the grid path; "hvgplus": run hvg::HvgPlus, HVG followed by an exact
+            any-angle search that may leave the grid path's homotopy class, never longer than
+            HVG's result).
 
             The search object is made once per map and parameter set and reused across solve()
             calls; it is made anew when the grid was edited in place (hvg::Grid::revision()).
@@ -112,6 +115,21 @@ namespace ompl
                 return postProcess_;
             }
 
+            /** \brief Whether the post-processing (when getPostProcess()) is hvg::HvgPlus instead of
+                plain HVG: never longer than HVG's result, never shorter than the optimum, and it
+                may leave the grid path's homotopy class. The parameter post_process = "hvgplus"
+                sets both. */
+            void setHvgPlus(bool hvgPlus)
+            {
+                hvgPlus_ = hvgPlus;
+            }
+
+            /** \brief Whether the post-processing is hvg::HvgPlus. */
+            bool getHvgPlus() const
+            {
+                return hvgPlus_;
+            }
+
             /** \brief The length (metres, x-y plane) of the last grid path, start and goal joins
                 included; 0 before a solve. */
             double getLastGridLength() const
@@ -146,11 +164,13 @@ namespace ompl
             double weight_{3.0};
             unsigned threads_{1};
             bool postProcess_{true};
+            bool hvgPlus_{false};
 
             std::unique_ptr<hvg::GridSearch> searcher_;
             const hvg::Grid *searcherGrid_{nullptr};
             std::uint64_t searcherRevision_{0};
             std::unique_ptr<hvg::HvgEngine> engine_;
+            std::unique_ptr<hvg::HvgPlus> plus_;
 
             std::vector<base::State *> solution_;
             double lastGridLength_{0.0};

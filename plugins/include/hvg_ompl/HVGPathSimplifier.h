@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hvg/post/hvg.h"
+#include "hvg/post/hvg_plus.h"
 #include "hvg_ompl/GridMap.h"
 
 namespace ompl
@@ -68,6 +69,17 @@ namespace ompl
                 input is kept (with a warning). */
             bool hvg(PathGeometric &path);
 
+            /** \brief As hvg(), with hvg::HvgPlus: after HVG, an exact any-angle search (ANYA)
+                between the path's ends, which may end in another homotopy class (ends that are
+                not lattice points, as those of sampling planners, are joined to the nearest
+                corner of their cell, and that path is tautened by HVG); the shorter of the two is
+                kept (x-y length, compared exactly). So the result is valid, never longer than
+                hvg()'s, and never shorter than the shortest valid path on the grid.
+
+                The state objects, freeing (freeStates()), warnings and return value are those of
+                hvg(); getLastHvgStats() gives the HVG part's statistics. */
+            bool hvgPlus(PathGeometric &path);
+
             /** \brief hvg() does not look for shorter homotopy classes, and OMPL's shortcutting may
                 reach one (when a shortcut jumps over an obstacle the input winds around). This
                 runs hvg() on a copy of \e path and on a copy first simplified by simplifyMax(),
@@ -113,8 +125,9 @@ namespace ompl
             base::GridMapPtr getGridMap() const;
 
         private:
-            /** hvg() without freeing: the replaced states are appended to \e removed. */
-            bool tauten(PathGeometric &path, std::vector<base::State *> &removed);
+            /** hvg() (or hvgPlus() if \e plus) without freeing: the replaced states are appended
+                to \e removed. */
+            bool tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus = false);
 
             /** Frees \e states if \e free, and empties the list either way. */
             void release(std::vector<base::State *> &states, bool free) const;
@@ -122,6 +135,7 @@ namespace ompl
             base::GridMapPtr map_;
             unsigned threads_{1};
             std::unique_ptr<hvg::HvgEngine> engine_;
+            std::unique_ptr<hvg::HvgPlus> plus_;
             hvg::HvgStats lastStats_;
         };
 
