@@ -137,7 +137,8 @@ HvgResult HvgPlus::run(const Grid& grid, const Path& path) {
   const auto tCorridor = Clock::now();
 
   // ANYA runs between lattice vertices: the ends themselves, or corners the ends see.
-  if (r.path.size() < 2) {
+  // A single segment is the straight line: nothing is shorter.
+  if (r.path.size() <= 2) {
     r.stats.totalMicros = micros(tStart, Clock::now());
     return r;
   }
