@@ -163,26 +163,29 @@ HvgResult HvgPlus::run(const Grid& grid, const Path& path) {
                  ? plus_.autoRadius
                  : 0;
   stats_.corridor = radius;
+  // One ANYA for the map and one for the scratch grid, so that the automatic choice switching
+  // between them does not reallocate their memory.
+  BoundSearch& bound = radius > 0 ? corridorSearch_ : mapSearch_;
   const Grid* searched = &grid;
   if (radius > 0) {
     if (scratch_.width() != grid.width() || scratch_.height() != grid.height()) {
-      search_.reset();
+      corridorSearch_ = BoundSearch{};
       corridor_.clear();
       scratch_ = allBlocked(grid.width(), grid.height());
     }
     markCorridor(grid, r.path, radius);
     searched = &scratch_;
   }
-  if (!search_ || searchGrid_ != searched || searchWidth_ != grid.width() ||
-      searchHeight_ != grid.height()) {
-    search_ = std::make_unique<Anya>(*searched);
-    searchGrid_ = searched;
-    searchWidth_ = grid.width();
-    searchHeight_ = grid.height();
+  if (!bound.search || bound.grid != searched || bound.width != grid.width() ||
+      bound.height != grid.height()) {
+    bound.search = std::make_unique<Anya>(*searched);
+    bound.grid = searched;
+    bound.width = grid.width();
+    bound.height = grid.height();
   }
   if (radius == 0)
     stats_.corridorCells = static_cast<size_t>(grid.width()) * static_cast<size_t>(grid.height());
-  const SearchResult found = search_->search(*from, *to);
+  const SearchResult found = bound.search->search(*from, *to);
   stats_.corridorExpanded = found.expanded;
   if (found.found) {
     // s, then ANYA's path, then g; re-tautened by HVG when an end was joined through a corner

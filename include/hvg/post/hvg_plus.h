@@ -82,12 +82,16 @@ class HvgPlus {
 
   HvgPlusOptions plus_;
   HvgEngine engine_;
-  Grid scratch_;                  // the map's size; blocked except on the current corridor
-  std::unique_ptr<Anya> search_;  // bound to *searchGrid_ (the map or scratch_)
-  const Grid* searchGrid_ = nullptr;
-  int searchWidth_ = 0;
-  int searchHeight_ = 0;
-  std::vector<Row> corridor_;  // the cells of scratch_ now copied from the map
+  Grid scratch_;  // the map's size; blocked except on the current corridor
+  struct BoundSearch {
+    std::unique_ptr<Anya> search;  // bound to *grid
+    const Grid* grid = nullptr;
+    int width = 0;
+    int height = 0;
+  };
+  BoundSearch mapSearch_;       // on the map of the last run without corridor
+  BoundSearch corridorSearch_;  // on scratch_
+  std::vector<Row> corridor_;   // the cells of scratch_ now copied from the map
   HvgPlusStats stats_;
 };
 
