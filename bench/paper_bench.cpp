@@ -26,6 +26,7 @@
 
 #include "hvg/io/movingai.h"
 #include "hvg/post/hvg.h"
+#include "hvg/post/hvg_plus.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"
 #include "support/bench_support.h"
@@ -35,10 +36,12 @@ namespace {
 using hvg::bench::CsvWriter;
 using hvg::bench::Query;
 
-/// What a method needs on one map: the grid, one HVG engine (1 thread), searches by name.
+/// What a method needs on one map: the grid, one HVG engine and one hvgplus (1 thread), searches
+/// by name.
 struct Context {
   const hvg::Grid& grid;
   hvg::HvgEngine& engine;
+  hvg::HvgPlus& plus;
   std::map<std::string, std::unique_ptr<hvg::GridSearch>> searches;
   hvg::GridSearch& search(const std::string& name) {
     auto& s = searches[name];
@@ -57,12 +60,18 @@ struct Method {
 };
 
 hvg::Path hvgPost(Context& c, const hvg::LatticePath& p) { return c.engine.run(c.grid, p).path; }
+hvg::Path hvgPlusPost(Context& c, const hvg::LatticePath& p) { return c.plus.run(c.grid, p).path; }
 
 // One line per method. The plots take their order and names from here (via the CSV).
 const std::vector<Method> kMethods = {
-    {"A*", "astar", {}},           {"A* + HVG", "astar", hvgPost}, {"wA* + HVG", "wastar", hvgPost},
-    {"JPS + HVG", "jps", hvgPost}, {"Theta*", "theta", {}},        {"Lazy Theta*", "lazytheta", {}},
+    {"A*", "astar", {}},
+    {"A* + HVG", "astar", hvgPost},
+    {"wA* + HVG", "wastar", hvgPost},
+    {"JPS + HVG", "jps", hvgPost},
+    {"Theta*", "theta", {}},
+    {"Lazy Theta*", "lazytheta", {}},
     {"ANYA", "anya", {}},
+    {"JPS + hvgplus", "jps", hvgPlusPost},
 };
 
 struct Args {
@@ -165,7 +174,8 @@ int runQueries(const Args& a) {
   hvg::HvgOptions options;
   options.threads = 1;
   hvg::HvgEngine engine(options);
-  Context ctx{grid, engine, {}};
+  hvg::HvgPlus plus(options);
+  Context ctx{grid, engine, plus, {}};
   CsvWriter csv(a.csv,
                 {"map", "width", "height", "query", "start", "goal", "method", "search_cpu_ms",
                  "post_cpu_ms", "cpu_ms", "wall_ms", "length", "found", "capped"},
@@ -299,7 +309,8 @@ int runMemory(const Args& a) {
   hvg::HvgOptions options;
   options.threads = 1;
   hvg::HvgEngine engine(options);
-  Context ctx{grid, engine, {}};
+  hvg::HvgPlus plus(options);
+  Context ctx{grid, engine, plus, {}};
   // The pair given (bench.sh passes a pair the queries run solved), else the first far pair. No
   // other search runs in this process: the peak is the method's own.
   Query q;
