@@ -17,21 +17,14 @@ AStar::AStar(const Grid& grid, double weight) : grid_(grid), weight_(weight), ta
 }
 
 SearchResult AStar::search(const Vertex& start, const Vertex& goal) {
-  checkEndpoint(grid_, start, "start", name());
-  checkEndpoint(grid_, goal, "goal", name());
-  if (tables_.refresh(grid_)) nodes_.resize(tables_.nodeCount());
   SearchResult result;
-  if (start == goal) {
-    result.found = true;
-    result.path = {start};
-    return result;
-  }
+  if (beginLatticeQuery(grid_, tables_, nodes_, start, goal, name(), result)) return result;
   LatticeExpansion expansion(tables_);
   const uint32_t goalNode =
-      weight_ == 1.0 ? runLatticeSearch(expansion, tables_, nodes_, open_, start, goal, 1.0, result)
+      weight_ == 1.0 ? runOctileSearch(expansion, tables_, nodes_, open_, start, goal, result)
                      : runLatticeSearch(expansion, tables_, nodes_, weightedOpen_, start, goal,
                                         weight_, result);
-  if (goalNode == UINT32_MAX) return result;
+  if (goalNode == kUnreachable) return result;
 
   result.found = true;
   const uint32_t row = static_cast<uint32_t>(tables_.width + 1);
@@ -43,7 +36,7 @@ SearchResult AStar::search(const Vertex& start, const Vertex& goal) {
     id = expansion.parentOf(id, tag);
   }
   std::reverse(result.path.begin(), result.path.end());
-  const OctileCost g = nodes_[goalNode];
+  const LatticeNode& g = nodes_[goalNode];
   result.length = OctileLength{g.gs, g.gd}.value();
   return result;
 }

@@ -208,19 +208,11 @@ JumpPointSearch::JumpPointSearch(const Grid& grid) : grid_(grid), tables_(grid) 
 }
 
 SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal) {
-  checkEndpoint(grid_, start, "start", name());
-  checkEndpoint(grid_, goal, "goal", name());
-  if (tables_.refresh(grid_)) nodes_.resize(tables_.nodeCount());
   SearchResult result;
-  if (start == goal) {
-    result.found = true;
-    result.path = {start};
-    return result;
-  }
+  if (beginLatticeQuery(grid_, tables_, nodes_, start, goal, name(), result)) return result;
   JpsExpansion expansion(grid_, tables_, nodes_, goal);
-  const uint32_t goalNode =
-      runLatticeSearch(expansion, tables_, nodes_, open_, start, goal, 1.0, result);
-  if (goalNode == UINT32_MAX) return result;
+  const uint32_t goalNode = runOctileSearch(expansion, tables_, nodes_, open_, start, goal, result);
+  if (goalNode == kUnreachable) return result;
 
   // Jump points, goal to start, then every vertex between them.
   const uint32_t row = static_cast<uint32_t>(tables_.width + 1);

@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 #include <vector>
 
 #include "hvg/domain/lattice_moves.h"
 #include "hvg/geometry/line_of_sight.h"
+#include "hvg/search/lattice_search.h"
 #include "hvg/search/node_memory.h"
 #include "hvg/search/open_list.h"
 #include "support/test_support.h"
@@ -123,6 +125,114 @@ TEST(OpenList, PopsInTheOneOrder) {
     ASSERT_TRUE(a.f < b.f || (a.f == b.f && (a.g > b.g || (a.g == b.g && a.node < b.node))));
     open.push(b);
   }
+}
+
+// IndexedOpenList with pushes and updates (shorter and longer g) pops the node whose current
+// entry is first in the one order, and the double-only BoundedOctileEntry orders exactly as the
+// exact OctileEntry for counts below its limit.
+TEST(IndexedOpenList, PopsTheCurrentEntriesInTheOneOrder) {
+  struct Slot {
+    uint32_t heap;
+  };
+  constexpr uint32_t kNodes = 400;
+  std::vector<Slot> slotsB(kNodes), slotsE(kNodes);
+  search_detail::IndexedOpenList<search_detail::BoundedOctileEntry> bounded;
+  search_detail::IndexedOpenList<search_detail::OctileEntry> exact;
+  std::vector<std::pair<int32_t, int32_t>> g(kNodes);
+  std::vector<OctileLength> h(kNodes);
+  std::vector<bool> open(kNodes, false);
+  std::mt19937_64 rng(11);
+  // Small counts (many exact ties) and counts near the limit with s close to d sqrt2, so that
+  // different lengths are near-ties (differences down to about 1e-7).
+  const int32_t half = search_detail::BoundedOctileEntry::kCountLimit / 2;
+  auto pair = [&](bool large) -> std::pair<int32_t, int32_t> {
+    if (!large) return {static_cast<int32_t>(rng() % 5), static_cast<int32_t>(rng() % 5)};
+    const int32_t d = half / 2 + static_cast<int32_t>(rng() % 64);
+    const int32_t s = static_cast<int32_t>(std::llround(d * search_detail::kSqrt2)) +
+                      static_cast<int32_t>(rng() % 3) - 1;
+    return rng() % 2 ? std::make_pair(s, d) : std::make_pair(half - s / 2, half / 2 - d / 2);
+  };
+  size_t pops = 0;
+  for (int round = 0; round < 20000; ++round) {
+    const uint32_t n = static_cast<uint32_t>(rng() % kNodes);
+    if (rng() % 3 != 0) {
+      const bool large = rng() % 2;
+      const auto [gs, gd] = pair(large);
+      if (!open[n]) {
+        const auto hp = pair(large);
+        h[n] = {hp.first, hp.second};
+      }
+      g[n] = {gs, gd};
+      const auto eb = search_detail::BoundedOctileEntry::make(gs, gd, h[n], 1.0, n);
+      const auto ee = search_detail::OctileEntry::make(gs, gd, h[n], 1.0, n);
+      if (open[n]) {
+        bounded.update(eb, slotsB);
+        exact.update(ee, slotsE);
+      } else {
+        bounded.push(eb, slotsB);
+        exact.push(ee, slotsE);
+        open[n] = true;
+      }
+    } else if (!exact.empty()) {
+      // The reference: the first open node in the exact order of its current key.
+      uint32_t best = kNodes;
+      for (uint32_t k = 0; k < kNodes; ++k) {
+        if (!open[k]) continue;
+        const auto ek = search_detail::OctileEntry::make(g[k].first, g[k].second, h[k], 1.0, k);
+        if (best == kNodes || search_detail::OctileEntry::before(
+                                  ek, search_detail::OctileEntry::make(
+                                          g[best].first, g[best].second, h[best], 1.0, best)))
+          best = k;
+      }
+      ASSERT_EQ(exact.pop(slotsE).node, best) << "round " << round;
+      ASSERT_EQ(bounded.pop(slotsB).node, best) << "round " << round;
+      open[best] = false;
+      ++pops;
+    }
+  }
+  EXPECT_GT(pops, 5000U);
+}
+
+// runOctileSearch reruns with exact entries when a count reaches the bounded entry's limit: with
+// a limit of 8 moves, far queries overflow, and every answer is A*'s.
+struct TinyLimitEntry : search_detail::BoundedOctileEntry {
+  static constexpr int32_t kCountLimit = 8;
+  static TinyLimitEntry make(int32_t gs, int32_t gd, const OctileLength& h, double w, uint32_t n) {
+    return {search_detail::BoundedOctileEntry::make(gs, gd, h, w, n)};
+  }
+};
+
+TEST(OctileSearch, RerunsExactlyWhenCountsReachTheLimit) {
+  const Grid g = test::randomGrid(40, 30, 0.25, 3);
+  search_detail::LatticeTables tables(g);
+  search_detail::LatticeNodes nodes;
+  nodes.resize(tables.nodeCount());
+  search_detail::OctileOpenLists<TinyLimitEntry> tiny;
+  search_detail::OctileOpenLists<> normal;
+  search_detail::LatticeExpansion expansion(tables);
+  std::mt19937_64 rng(4);
+  int overflowed = 0;
+  for (int q = 0; q < 200; ++q) {
+    const Vertex a{static_cast<int>(rng() % 41), static_cast<int>(rng() % 31)};
+    const Vertex b{static_cast<int>(rng() % 41), static_cast<int>(rng() % 31)};
+    if (a == b || g.vertexMask(a.x, a.y) == 15 || g.vertexMask(b.x, b.y) == 15) continue;
+    SearchResult probe;
+    overflowed += search_detail::runLatticeSearch(expansion, tables, nodes, tiny.bounded, a, b, 1.0,
+                                                  probe) == search_detail::kCountsTooLarge;
+    SearchResult r1, r2;
+    const uint32_t n1 = search_detail::runOctileSearch(expansion, tables, nodes, tiny, a, b, r1);
+    const search_detail::LatticeNode g1 =
+        n1 < tables.nodeCount() ? nodes[n1] : search_detail::LatticeNode{};
+    const uint32_t n2 = search_detail::runOctileSearch(expansion, tables, nodes, normal, a, b, r2);
+    ASSERT_EQ(n1, n2);
+    ASSERT_EQ(r1.expanded, r2.expanded);
+    ASSERT_EQ(r1.generated, r2.generated);
+    if (n2 < tables.nodeCount()) {
+      EXPECT_EQ(g1.gs, nodes[n2].gs);
+      EXPECT_EQ(g1.gd, nodes[n2].gd);
+    }
+  }
+  EXPECT_GT(overflowed, 50);
 }
 
 TEST(StampedNodes, QueriesStartUnseen) {

@@ -36,9 +36,9 @@ class AStar : public GridSearch {
   const Grid& grid_;
   double weight_;
   search_detail::LatticeTables tables_;
-  search_detail::LatticeNodes nodes_;  // 12 bytes a node; see LatticeTables for the numbering
-  search_detail::OpenList<search_detail::OctileEntry> open_;            // weight 1
-  search_detail::OpenList<search_detail::WeightedEntry> weightedOpen_;  // weight > 1
+  search_detail::LatticeNodes nodes_;      // 16 bytes a node; see LatticeTables for the numbering
+  search_detail::OctileOpenLists<> open_;  // weight 1
+  search_detail::IndexedOpenList<search_detail::WeightedEntry> weightedOpen_;  // weight > 1
 };
 
 }  // namespace hvg

@@ -13,17 +13,19 @@
 #include "hvg/geometry/point.h"
 #include "hvg/search/grid_search.h"
 #include "hvg/search/lattice.h"
+#include "hvg/search/lattice_search.h"
 #include "hvg/search/node_memory.h"
 #include "hvg/search/open_list.h"
 
 namespace hvg {
 
 namespace search_detail {
-/// A jump point's cost and the jump point it was reached from.
+/// A jump point's cost, the jump point it was reached from and its open-list position.
 struct JpsCost {
   int32_t gs;
   int32_t gd;
   uint32_t parent;
+  uint32_t heap;
 };
 }  // namespace search_detail
 
@@ -43,7 +45,7 @@ class JumpPointSearch : public GridSearch {
   const Grid& grid_;
   search_detail::LatticeTables tables_;
   search_detail::StampedNodes<search_detail::JpsCost> nodes_;
-  search_detail::OpenList<search_detail::OctileEntry> open_;
+  search_detail::OctileOpenLists<> open_;
 };
 
 }  // namespace hvg

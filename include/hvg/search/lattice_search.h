@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "hvg/domain/grid.h"
 #include "hvg/domain/lattice_moves.h"
 #include "hvg/search/grid_search.h"
 #include "hvg/search/lattice.h"
@@ -18,14 +19,39 @@ struct OctileCost {
   int32_t gs;  ///< straight moves
   int32_t gd;  ///< diagonal moves
 };
-using LatticeNodes = StampedNodes<OctileCost>;
+/// A* and weighted A*'s node: its cost and where its open-list entry is (IndexedOpenList).
+struct LatticeNode {
+  int32_t gs;     ///< straight moves
+  int32_t gd;     ///< diagonal moves
+  uint32_t heap;  ///< position in the open list while open
+};
+using LatticeNodes = StampedNodes<LatticeNode>;
 
 /// Tag of a start node (the direction a node was entered by is 0..7).
 constexpr uint8_t kStartTag = 8;
+/// runLatticeSearch's answers besides the goal's node.
+constexpr uint32_t kUnreachable = UINT32_MAX;
+constexpr uint32_t kCountsTooLarge = UINT32_MAX - 1;  ///< Entry::kCountLimit was exceeded
 
-/// Runs A* on the nodes (Payload has the int32 fields gs and gd) the expansion policy generates:
-/// pops the best open node, skips stale entries, closes it, stops at the goal vertex, and lets the
-/// policy offer successors.
+/// What every lattice search does first: checks both endpoints (hvg::Error naming the search),
+/// rebuilds the tables and resizes the node memory if the grid changed, and answers start ==
+/// goal. Returns true if the query is answered.
+template <class Nodes>
+bool beginLatticeQuery(const Grid& grid, LatticeTables& tables, Nodes& nodes, const Vertex& start,
+                       const Vertex& goal, const char* searchName, SearchResult& result) {
+  checkEndpoint(grid, start, "start", searchName);
+  checkEndpoint(grid, goal, "goal", searchName);
+  if (tables.refresh(grid)) nodes.resize(tables.nodeCount());
+  if (!(start == goal)) return false;
+  result.found = true;
+  result.path = {start};
+  return true;
+}
+
+/// Runs A* on the nodes (Payload has the int32 fields gs and gd and the uint32 field heap) the
+/// expansion policy generates: pops the best open node, closes it, stops at the goal vertex, and
+/// lets the policy offer successors. An improved open node is moved up in the open list, never
+/// pushed twice.
 ///
 /// Expansion provides
 ///   template <class Relax> void start(uint32_t v, Relax& relax);   // the start node(s)
@@ -34,40 +60,74 @@ constexpr uint8_t kStartTag = 8;
 ///   void setParent(uint32_t node, uint32_t parent);
 /// and calls relax(node, gs, gd, tag, x, y, parent) for each successor (x, y) of node: the
 /// successor is opened (or improved) if it is not closed and strictly shorter than before.
-/// Returns the goal's node, or UINT32_MAX if the goal is unreachable.
+/// Returns the goal's node, kUnreachable, or kCountsTooLarge if a cost reached
+/// Entry::kCountLimit (the caller then reruns with an entry type without that limit).
 template <class Entry, class Expansion, class Payload>
 uint32_t runLatticeSearch(Expansion& expansion, const LatticeTables& tables,
-                          StampedNodes<Payload>& nodes, OpenList<Entry>& open, const Vertex& start,
-                          const Vertex& goal, double weight, SearchResult& result) {
+                          StampedNodes<Payload>& nodes, IndexedOpenList<Entry>& open,
+                          const Vertex& start, const Vertex& goal, double weight,
+                          SearchResult& result) {
   nodes.nextQuery();
   open.clear();
   const uint32_t row = static_cast<uint32_t>(tables.width + 1);
+  bool tooLarge = false;
   auto relax = [&](uint32_t id, int32_t gs, int32_t gd, uint8_t tag, int x, int y,
                    uint32_t parent) {
     if (nodes.isClosed(id)) return;
-    if (nodes.isOpen(id) && compareOctile({gs, gd}, {nodes[id].gs, nodes[id].gd}) >= 0) return;
+    const bool isOpen = nodes.isOpen(id);
     Payload& p = nodes[id];
+    if (isOpen && compareOctile({gs, gd}, {p.gs, p.gd}) >= 0) return;
+    const OctileLength h = octileDistance(Vertex{x, y}, goal);
+    if constexpr (Entry::kCountLimit < INT32_MAX)  // a power of two
+      tooLarge |= ((gs | gd | h.straight | h.diagonal) & ~int64_t{Entry::kCountLimit - 1}) != 0;
     p.gs = gs;
     p.gd = gd;
     nodes.setOpen(id, tag);
     expansion.setParent(id, parent);
-    open.push(Entry::make(gs, gd, octileDistance(Vertex{x, y}, goal), weight, id));
+    const Entry e = Entry::make(gs, gd, h, weight, id);
+    if (isOpen)
+      open.update(e, nodes);
+    else
+      open.push(e, nodes);
     ++result.generated;
   };
   expansion.start(tables.index(start.x, start.y), relax);
   while (!open.empty()) {
-    const Entry top = open.pop();
-    const OctileCost g{nodes[top.node].gs, nodes[top.node].gd};
-    if (nodes.isClosed(top.node) || g.gs != top.gs || g.gd != top.gd) continue;  // stale entry
+    if (tooLarge) return kCountsTooLarge;
+    const Entry top = open.pop(nodes);
     nodes.setClosed(top.node);
     ++result.expanded;
     const uint32_t v = tables.vertexOf(top.node);
     const int x = static_cast<int>(v % row);
     const int y = static_cast<int>(v / row);
     if (x == goal.x && y == goal.y) return top.node;
+    const OctileCost g{nodes[top.node].gs, nodes[top.node].gd};
     expansion.expand(top.node, v, x, y, g, nodes.tag(top.node), relax);
   }
-  return UINT32_MAX;
+  return tooLarge ? kCountsTooLarge : kUnreachable;
+}
+
+/// The open lists of an exact octile search (A*, JPS): doubles while the counts allow
+/// (BoundedOctileEntry; tests pass one with a smaller limit), exact counts otherwise.
+template <class Bounded = BoundedOctileEntry>
+struct OctileOpenLists {
+  IndexedOpenList<Bounded> bounded;
+  IndexedOpenList<OctileEntry> exact;
+};
+
+/// runLatticeSearch with exact octile f: with BoundedOctileEntry, rerun with OctileEntry if a
+/// count of g or h reaches its limit. The two give the same expansions wherever both apply; the
+/// rerun only costs time (maps of millions of cells whose paths are millions of moves).
+template <class Expansion, class Payload, class Bounded>
+uint32_t runOctileSearch(Expansion& expansion, const LatticeTables& tables,
+                         StampedNodes<Payload>& nodes, OctileOpenLists<Bounded>& open,
+                         const Vertex& start, const Vertex& goal, SearchResult& result) {
+  const uint32_t found =
+      runLatticeSearch(expansion, tables, nodes, open.bounded, start, goal, 1.0, result);
+  if (found != kCountsTooLarge) return found;
+  result.expanded = 0;
+  result.generated = 0;
+  return runLatticeSearch(expansion, tables, nodes, open.exact, start, goal, 1.0, result);
 }
 
 /// A*'s successors: every allowed move of the node's wedge that keeps the pinch-wedge rule. The

@@ -1,6 +1,8 @@
-// The open list of every search: a 4-ary min-heap with lazy deletion (an improved node is pushed
-// again; its stale entries are skipped by the caller when popped). One ordering rule for all
-// entry types: smaller f first, then larger g, then the smaller node index.
+// The open lists of every search, one ordering rule for all entry types: smaller f first, then
+// larger g, then the smaller node index. OpenList is a 4-ary min-heap with lazy deletion (an
+// improved node is pushed again; its stale entries are skipped by the caller when popped);
+// IndexedOpenList keeps one entry per node and moves an improved node up (decrease-key), which
+// A*, weighted A* and JPS use (docs/search.md, "The open list").
 #pragma once
 
 #include <algorithm>
@@ -14,6 +16,7 @@ namespace hvg::search_detail {
 /// A* (weight 1) and JPS: f = g + h and g as exact octile counts, f also as a double to compare
 /// fast (compareOctileFiltered).
 struct OctileEntry {
+  static constexpr int32_t kCountLimit = INT32_MAX;  ///< exact for every count (below 2^31)
   double f;
   double g;
   int32_t fs;
@@ -42,8 +45,32 @@ struct OctileEntry {
   }
 };
 
+/// A* (weight 1) and JPS while every count stays below kCountLimit: f and g as doubles only.
+/// Below that bound two different octile lengths differ by more than their rounding errors
+/// (docs/search.md, "Exact costs"), so comparing the doubles is the exact comparison. The search
+/// checks the bound on every successor and reruns with OctileEntry if it is ever exceeded.
+struct BoundedOctileEntry {
+  static constexpr int32_t kCountLimit = int32_t{1} << 22;  ///< for every count of g and h
+  double f;
+  double g;
+  uint32_t node;
+
+  static BoundedOctileEntry make(int32_t gs, int32_t gd, const OctileLength& h, double /*weight*/,
+                                 uint32_t node) {
+    const int32_t fs = gs + static_cast<int32_t>(h.straight);
+    const int32_t fd = gd + static_cast<int32_t>(h.diagonal);
+    return {fs + fd * kSqrt2, gs + gd * kSqrt2, node};
+  }
+  static bool before(const BoundedOctileEntry& a, const BoundedOctileEntry& b) {
+    if (a.f != b.f) return a.f < b.f;
+    if (a.g != b.g) return a.g > b.g;
+    return a.node < b.node;
+  }
+};
+
 /// Weighted A*: f = g + weight * h as a double (its order is a heuristic choice), g exact.
 struct WeightedEntry {
+  static constexpr int32_t kCountLimit = INT32_MAX;  ///< g exact for every count
   double f;
   int32_t gs;
   int32_t gd;
@@ -163,6 +190,93 @@ class OpenList {
   EntryHeap<Entry> rest_;
   Entry last_{};
   bool havePopped_ = false;
+};
+
+/// A 4-ary min-heap in Entry::before order holding at most one entry per node, with
+/// decrease-key. Where each node's entry sits is kept in the node's slot (the payload's `heap`
+/// field), which the caller's node memory passes in as `nodes`. Pops the same sequence as
+/// OpenList with its stale entries skipped (the order is total), without pushing or popping
+/// those stale entries.
+template <class Entry>
+class IndexedOpenList {
+ public:
+  bool empty() const { return heap_.empty(); }
+  size_t size() const { return heap_.size(); }
+  void clear() { heap_.clear(); }
+
+  /// Adds the entry of a node that is not in the list.
+  template <class Nodes>
+  void push(const Entry& e, Nodes& nodes) {
+    heap_.push_back(e);
+    siftUp(heap_.size() - 1, e, nodes);
+  }
+  /// Replaces the entry of a node in the list (e.node's) by e, usually a better one (a shorter
+  /// g); with weighted f in doubles it may compare after the old entry, so it may move down.
+  template <class Nodes>
+  void update(const Entry& e, Nodes& nodes) {
+    const size_t i = nodes[e.node].heap;
+    if (i > 0 && Entry::before(e, heap_[(i - 1) / kArity]))
+      siftUp(i, e, nodes);
+    else
+      siftDown(i, e, nodes);
+  }
+  /// Removes and returns the first entry (the list must not be empty); as EntryHeap::pop.
+  template <class Nodes>
+  Entry pop(Nodes& nodes) {
+    const Entry top = heap_.front();
+    const Entry last = heap_.back();
+    heap_.pop_back();
+    const size_t n = heap_.size();
+    if (n == 0) return top;
+    size_t i = 0;
+    while (true) {
+      const size_t first = kArity * i + 1;
+      if (first >= n) break;
+      const size_t end = first + kArity < n ? first + kArity : n;
+      size_t best = first;
+      for (size_t k = first + 1; k < end; ++k)
+        if (Entry::before(heap_[k], heap_[best])) best = k;
+      place(i, heap_[best], nodes);
+      i = best;
+    }
+    siftUp(i, last, nodes);
+    return top;
+  }
+
+ private:
+  static constexpr size_t kArity = 4;
+  template <class Nodes>
+  void place(size_t i, Entry e, Nodes& nodes) {
+    heap_[i] = e;
+    nodes[e.node].heap = static_cast<uint32_t>(i);
+  }
+  template <class Nodes>
+  void siftDown(size_t i, Entry e, Nodes& nodes) {
+    const size_t n = heap_.size();
+    while (true) {
+      const size_t first = kArity * i + 1;
+      if (first >= n) break;
+      const size_t end = first + kArity < n ? first + kArity : n;
+      size_t best = first;
+      for (size_t k = first + 1; k < end; ++k)
+        if (Entry::before(heap_[k], heap_[best])) best = k;
+      if (!Entry::before(heap_[best], e)) break;
+      place(i, heap_[best], nodes);
+      i = best;
+    }
+    place(i, e, nodes);
+  }
+  template <class Nodes>
+  void siftUp(size_t i, Entry e, Nodes& nodes) {
+    while (i > 0) {
+      const size_t parent = (i - 1) / kArity;
+      if (!Entry::before(e, heap_[parent])) break;
+      place(i, heap_[parent], nodes);
+      i = parent;
+    }
+    place(i, e, nodes);
+  }
+  std::vector<Entry> heap_;
 };
 
 }  // namespace hvg::search_detail
