@@ -6,11 +6,25 @@
 #include <string>
 
 #include "hvg/domain/lattice_moves.h"
+#include "hvg/search/lattice_search.h"
 #include "hvg/util/error.h"
 
 namespace hvg {
 
 using namespace search_detail;
+
+namespace {
+
+// |a b| for lattice vertices: the square root of the exact integer sum, correctly rounded (as
+// accurate as std::hypot, which is several times slower and the search's largest cost after
+// the line of sight on open maps).
+inline double latticeDistance(const Vertex& a, const Vertex& b) {
+  const int64_t dx = static_cast<int64_t>(b.x) - a.x;
+  const int64_t dy = static_cast<int64_t>(b.y) - a.y;
+  return std::sqrt(static_cast<double>(dx * dx + dy * dy));
+}
+
+}  // namespace
 
 AnyAngleLatticeSearch::AnyAngleLatticeSearch(const Grid& grid, bool lazy)
     : grid_(grid), lazy_(lazy), tables_(grid) {
@@ -38,51 +52,49 @@ bool AnyAngleLatticeSearch::mayLeave(uint32_t s, int dx, int dy) const {
 }
 
 SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& goal) {
-  checkEndpoint(grid_, start, "start", name());
-  checkEndpoint(grid_, goal, "goal", name());
-  if (tables_.refresh(grid_)) states_.resize(tables_.nodeCount());
   SearchResult result;
-  if (start == goal) {
-    result.found = true;
-    result.path = {start};
-    return result;
-  }
+  if (beginLatticeQuery(grid_, tables_, states_, start, goal, name(), result)) return result;
   states_.nextQuery();
   open_.clear();
   const int64_t row = tables_.width + 1;
   int64_t offset[8];
   for (int d = 0; d < 8; ++d) offset[d] = kDirX[d] + kDirY[d] * row;
 
-  auto h = [&](const Vertex& v) { return distance(v, goal); };
+  auto h = [&](const Vertex& v) { return latticeDistance(v, goal); };
   start_ = stateOf(tables_.index(start.x, start.y), 0);
-  states_[start_] = {0.0, start_};
+  states_[start_] = {0.0, start_, 0};
   states_.setOpen(start_, 0);
-  open_.push({h(start), 0.0, start_});
+  open_.push({h(start), 0.0, start_}, states_);
   ++result.generated;
 
   uint32_t reached = 0;
   bool found = false;
   while (!open_.empty()) {
-    const RealEntry e = open_.pop();
+    const RealEntry e = open_.pop(states_);
     State& cur = states_[e.node];
-    if (states_.isClosed(e.node) || e.g != cur.g) continue;
     const uint32_t vi = tables_.vertexOf(e.node);
     const Vertex v = vertexOf(e.node);
     if (lazy_ && cur.parent != e.node) {
       // Check the assumed shortcut; fall back to the best expanded neighbour.
       const Vertex pv = vertexOf(cur.parent);
+      ++result.lineOfSightTests;
       if (!latticeLineOfSight(grid_, pv, v) || !mayLeave(cur.parent, v.x - pv.x, v.y - pv.y)) {
+        ++result.lineOfSightFailures;
         double best = std::numeric_limits<double>::infinity();
         uint32_t bestState = e.node;
+        // The neighbours n = v + d with the move n -> v allowed: moves are symmetric (the same
+        // cells decide both ways), so they are v's own moves, and none leaves the map.
+        const bool pinch = isPinchMask(tables_.mask[vi]);
+        const int wedge = tables_.wedgeOf(e.node);
+        const uint8_t in = tables_.moves[vi];
         for (int d = 0; d < 8; ++d) {
-          // The neighbour n = v + d, and the move n -> v (direction opposite(d)).
-          if (!grid_.contains(Vertex{v.x + kDirX[d], v.y + kDirY[d]})) continue;
+          if (!((in >> d) & 1U)) continue;
+          if (pinch && wedgeEntered(vi, kDirX[d], kDirY[d]) != wedge) continue;
           const uint32_t ni = vi + static_cast<uint32_t>(offset[d]);
-          if (!((tables_.moves[ni] >> opposite(d)) & 1U)) continue;
-          if (wedgeEntered(vi, kDirX[d], kDirY[d]) != tables_.wedgeOf(e.node)) continue;
-          for (int w = 0; w < (isPinchMask(tables_.mask[ni]) ? 2 : 1); ++w) {
-            const uint32_t ns = stateOf(ni, w);
-            if (!states_.isClosed(ns) || !mayLeave(ns, -kDirX[d], -kDirY[d])) continue;
+          const bool pinchN = isPinchMask(tables_.mask[ni]);
+          for (int w = 0; w < (pinchN ? 2 : 1); ++w) {
+            const uint32_t ns = pinchN ? stateOf(ni, w) : ni;
+            if (!states_.isClosed(ns) || (pinchN && !mayLeave(ns, -kDirX[d], -kDirY[d]))) continue;
             const double g = states_[ns].g + (isDiagonal(d) ? kSqrt2 : 1.0);
             if (g < best) {
               best = g;
@@ -118,20 +130,31 @@ SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& go
       double g = cur.g + (isDiagonal(d) ? kSqrt2 : 1.0);
       uint32_t parent = e.node;
       if (pp != e.node) {
-        const double viaParent = ppg + distance(pv, n);
+        const double viaParent = ppg + latticeDistance(pv, n);
         // Neither choice can beat a state already this short (g(pp) + |pp n| is a lower bound
         // of both), so skip the line-of-sight test.
         if (isOpen && !(viaParent < next.g)) continue;
-        if (wedgeEntered(ni, pv.x - n.x, pv.y - n.y) == w && mayLeave(pp, n.x - pv.x, n.y - pv.y) &&
-            (lazy_ || latticeLineOfSight(grid_, pv, n))) {
-          g = viaParent;
-          parent = pp;
+        if (wedgeEntered(ni, pv.x - n.x, pv.y - n.y) == w && mayLeave(pp, n.x - pv.x, n.y - pv.y)) {
+          bool visible = lazy_;
+          if (!lazy_) {
+            ++result.lineOfSightTests;
+            visible = latticeLineOfSight(grid_, pv, n);
+            result.lineOfSightFailures += !visible;
+          }
+          if (visible) {
+            g = viaParent;
+            parent = pp;
+          }
         }
       }
       if (isOpen && !(g < next.g)) continue;
-      next = {g, parent};
+      next.g = g;
+      next.parent = parent;
       states_.setOpen(ns, 0);
-      open_.push({g + h(n), g, ns});
+      if (isOpen)
+        open_.update({g + h(n), g, ns}, states_);
+      else
+        open_.push({g + h(n), g, ns}, states_);
       ++result.generated;
     }
   }

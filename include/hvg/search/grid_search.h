@@ -16,9 +16,11 @@ struct SearchResult {
   /// Start to goal. Grid searches give every lattice vertex visited; any-angle searches their
   /// turning points.
   LatticePath path;
-  double length = 0.0;   ///< Euclidean length of path (octile length for a grid path)
-  size_t expanded = 0;   ///< nodes expanded
-  size_t generated = 0;  ///< nodes pushed on the open list
+  double length = 0.0;             ///< Euclidean length of path (octile length for a grid path)
+  size_t expanded = 0;             ///< nodes expanded
+  size_t generated = 0;            ///< nodes pushed on the open list
+  size_t lineOfSightTests = 0;     ///< Theta* and Lazy Theta*: segments tested
+  size_t lineOfSightFailures = 0;  ///< of which blocked
 };
 
 /// A search between two lattice vertices of a grid (the grid must outlive it); see

@@ -30,6 +30,7 @@ class AnyAngleLatticeSearch : public GridSearch {
   struct State {
     double g;
     uint32_t parent;  // a state index
+    uint32_t heap;    // position in the open list while open
   };
 
   uint32_t stateOf(uint32_t vertex, int wedge) const { return tables_.node(vertex, wedge); }
@@ -45,7 +46,7 @@ class AnyAngleLatticeSearch : public GridSearch {
   search_detail::LatticeTables tables_;
   uint32_t start_ = 0;
   search_detail::StampedNodes<State> states_;
-  search_detail::OpenList<search_detail::RealEntry> open_;
+  search_detail::IndexedOpenList<search_detail::RealEntry> open_;
 };
 
 /// Theta*: when a state is generated, its parent is its expanding state's parent if that sees
