@@ -13,8 +13,8 @@
 
 namespace hvg::search_detail {
 
-/// A* (weight 1) and JPS: f = g + h and g as exact octile counts, f also as a double to compare
-/// fast (compareOctileFiltered).
+/// A* (weight 1) and JPS when a count reaches BoundedOctileEntry's limit: f = g + h and g as
+/// exact octile counts, f also as a double to compare fast (compareOctileFiltered).
 struct OctileEntry {
   static constexpr int32_t kCountLimit = INT32_MAX;  ///< exact for every count (below 2^31)
   double f;
@@ -45,26 +45,32 @@ struct OctileEntry {
   }
 };
 
-/// A* (weight 1) and JPS while every count stays below kCountLimit: f and g as doubles only.
-/// Below that bound two different octile lengths differ by more than their rounding errors
-/// (docs/search.md, "Exact costs"), so comparing the doubles is the exact comparison. The search
-/// checks the bound on every successor and reruns with OctileEntry if it is ever exceeded.
-struct BoundedOctileEntry {
-  static constexpr int32_t kCountLimit = int32_t{1} << 22;  ///< for every count of g and h
+/// Theta*, Lazy Theta* and ANYA: Euclidean f and g as doubles.
+struct RealEntry {
   double f;
   double g;
   uint32_t node;
 
-  static BoundedOctileEntry make(int32_t gs, int32_t gd, const OctileLength& h, double /*weight*/,
-                                 uint32_t node) {
-    const int32_t fs = gs + static_cast<int32_t>(h.straight);
-    const int32_t fd = gd + static_cast<int32_t>(h.diagonal);
-    return {fs + fd * kSqrt2, gs + gd * kSqrt2, node};
-  }
-  static bool before(const BoundedOctileEntry& a, const BoundedOctileEntry& b) {
+  static bool sameF(const RealEntry& a, const RealEntry& b) { return a.f == b.f; }
+  static bool before(const RealEntry& a, const RealEntry& b) {
     if (a.f != b.f) return a.f < b.f;
     if (a.g != b.g) return a.g > b.g;
     return a.node < b.node;
+  }
+};
+
+/// A* (weight 1) and JPS while every count stays below kCountLimit: f and g as doubles only, in
+/// RealEntry's order. Below that bound two different octile lengths differ by more than their
+/// rounding errors (docs/search.md, "Exact costs"), so comparing the doubles is the exact
+/// comparison. The search checks the bound on every successor and reruns with OctileEntry if it
+/// is ever exceeded.
+struct BoundedOctileEntry : RealEntry {
+  static constexpr int32_t kCountLimit = int32_t{1} << 22;  ///< for every count of g and h
+
+  static BoundedOctileEntry make(int32_t gs, int32_t gd, const OctileLength& h, double weight,
+                                 uint32_t node) {
+    const OctileEntry e = OctileEntry::make(gs, gd, h, weight, node);
+    return {{e.f, e.g, node}};
   }
 };
 
@@ -90,108 +96,6 @@ struct WeightedEntry {
   }
 };
 
-/// Theta*, Lazy Theta* and ANYA: Euclidean f and g as doubles.
-struct RealEntry {
-  double f;
-  double g;
-  uint32_t node;
-
-  static bool sameF(const RealEntry& a, const RealEntry& b) { return a.f == b.f; }
-  static bool before(const RealEntry& a, const RealEntry& b) {
-    if (a.f != b.f) return a.f < b.f;
-    if (a.g != b.g) return a.g > b.g;
-    return a.node < b.node;
-  }
-};
-
-/// A 4-ary min-heap of entries in Entry::before order.
-template <class Entry>
-class EntryHeap {
- public:
-  const Entry& top() const { return heap_.front(); }
-  bool empty() const { return heap_.empty(); }
-  size_t size() const { return heap_.size(); }
-  void clear() { heap_.clear(); }
-
-  void push(const Entry& e) {
-    size_t i = heap_.size();
-    heap_.push_back(e);
-    siftUp(i, e);
-  }
-
-  /// Removes and returns the first entry (the list must not be empty). The hole left at the
-  /// root moves down to a leaf along the better children, then the last entry fills it and
-  /// moves up (few steps: it came from the bottom).
-  Entry pop() {
-    const Entry top = heap_.front();
-    const Entry last = heap_.back();
-    heap_.pop_back();
-    const size_t n = heap_.size();
-    if (n == 0) return top;
-    size_t i = 0;
-    while (true) {
-      const size_t first = kArity * i + 1;
-      if (first >= n) break;
-      const size_t end = first + kArity < n ? first + kArity : n;
-      size_t best = first;
-      for (size_t k = first + 1; k < end; ++k)
-        if (Entry::before(heap_[k], heap_[best])) best = k;
-      heap_[i] = heap_[best];
-      i = best;
-    }
-    siftUp(i, last);
-    return top;
-  }
-
- private:
-  static constexpr size_t kArity = 4;
-  void siftUp(size_t i, const Entry& e) {
-    while (i > 0) {
-      const size_t parent = (i - 1) / kArity;
-      if (!Entry::before(e, heap_[parent])) break;
-      heap_[i] = heap_[parent];
-      i = parent;
-    }
-    heap_[i] = e;
-  }
-  std::vector<Entry> heap_;
-};
-
-/// The open list: Entry::before order, with entries whose f equals the f last popped (the
-/// common case in A* on a lattice: moving towards the goal keeps f) kept in a second, small
-/// heap. pop() takes the better of the two tops, so the order is exactly one heap's.
-template <class Entry>
-class OpenList {
- public:
-  bool empty() const { return level_.empty() && rest_.empty(); }
-  size_t size() const { return level_.size() + rest_.size(); }
-  void clear() {
-    level_.clear();
-    rest_.clear();
-    havePopped_ = false;
-  }
-  void push(const Entry& e) {
-    if (havePopped_ && Entry::sameF(e, last_))
-      level_.push(e);
-    else
-      rest_.push(e);
-  }
-  /// Removes and returns the first entry (the list must not be empty).
-  Entry pop() {
-    const bool fromLevel =
-        !level_.empty() && (rest_.empty() || !Entry::before(rest_.top(), level_.top()));
-    last_ = fromLevel ? level_.pop() : rest_.pop();
-    havePopped_ = true;
-    return last_;
-  }
-
- private:
-  EntryHeap<Entry> level_;  // f == f of last_
-  EntryHeap<Entry> rest_;
-  Entry last_{};
-  bool havePopped_ = false;
-};
-
 /// A 4-ary min-heap in Entry::before order holding at most one entry per node, with
 /// decrease-key. Where each node's entry sits is kept in the node's slot (the payload's `heap`
 /// field), which the caller's node memory passes in as `nodes`. Pops the same sequence as
@@ -200,6 +104,7 @@ class OpenList {
 template <class Entry>
 class IndexedOpenList {
  public:
+  const Entry& top() const { return heap_.front(); }
   bool empty() const { return heap_.empty(); }
   size_t size() const { return heap_.size(); }
   void clear() { heap_.clear(); }
@@ -220,26 +125,14 @@ class IndexedOpenList {
     else
       siftDown(i, e, nodes);
   }
-  /// Removes and returns the first entry (the list must not be empty); as EntryHeap::pop.
+  /// Removes and returns the first entry (the list must not be empty): the last entry takes
+  /// the root's place and moves down.
   template <class Nodes>
   Entry pop(Nodes& nodes) {
     const Entry top = heap_.front();
     const Entry last = heap_.back();
     heap_.pop_back();
-    const size_t n = heap_.size();
-    if (n == 0) return top;
-    size_t i = 0;
-    while (true) {
-      const size_t first = kArity * i + 1;
-      if (first >= n) break;
-      const size_t end = first + kArity < n ? first + kArity : n;
-      size_t best = first;
-      for (size_t k = first + 1; k < end; ++k)
-        if (Entry::before(heap_[k], heap_[best])) best = k;
-      place(i, heap_[best], nodes);
-      i = best;
-    }
-    siftUp(i, last, nodes);
+    if (!heap_.empty()) siftDown(0, last, nodes);
     return top;
   }
 
@@ -277,6 +170,68 @@ class IndexedOpenList {
     place(i, e, nodes);
   }
   std::vector<Entry> heap_;
+};
+
+/// Positions for an IndexedOpenList used without decrease-key: every position goes to one
+/// scratch slot.
+struct UntrackedPositions {
+  struct Slot {
+    uint32_t heap;
+  };
+  Slot scratch;
+  Slot& operator[](uint32_t) { return scratch; }
+};
+
+/// A 4-ary min-heap of entries in Entry::before order (several entries per node allowed).
+template <class Entry>
+class EntryHeap {
+ public:
+  const Entry& top() const { return heap_.top(); }
+  bool empty() const { return heap_.empty(); }
+  size_t size() const { return heap_.size(); }
+  void clear() { heap_.clear(); }
+  void push(const Entry& e) { heap_.push(e, positions_); }
+  /// Removes and returns the first entry (the heap must not be empty).
+  Entry pop() { return heap_.pop(positions_); }
+
+ private:
+  IndexedOpenList<Entry> heap_;
+  UntrackedPositions positions_;
+};
+
+/// The open list: Entry::before order, with entries whose f equals the f last popped (the
+/// common case in A* on a lattice: moving towards the goal keeps f) kept in a second, small
+/// heap. pop() takes the better of the two tops, so the order is exactly one heap's.
+template <class Entry>
+class OpenList {
+ public:
+  bool empty() const { return level_.empty() && rest_.empty(); }
+  size_t size() const { return level_.size() + rest_.size(); }
+  void clear() {
+    level_.clear();
+    rest_.clear();
+    havePopped_ = false;
+  }
+  void push(const Entry& e) {
+    if (havePopped_ && Entry::sameF(e, last_))
+      level_.push(e);
+    else
+      rest_.push(e);
+  }
+  /// Removes and returns the first entry (the list must not be empty).
+  Entry pop() {
+    const bool fromLevel =
+        !level_.empty() && (rest_.empty() || !Entry::before(rest_.top(), level_.top()));
+    last_ = fromLevel ? level_.pop() : rest_.pop();
+    havePopped_ = true;
+    return last_;
+  }
+
+ private:
+  EntryHeap<Entry> level_;  // f == f of last_
+  EntryHeap<Entry> rest_;
+  Entry last_{};
+  bool havePopped_ = false;
 };
 
 }  // namespace hvg::search_detail
