@@ -1,6 +1,8 @@
-// The open list of every search: a 4-ary min-heap with lazy deletion (an improved node is pushed
-// again; its stale entries are skipped by the caller when popped). One ordering rule for all
-// entry types: smaller f first, then larger g, then the smaller node index.
+// The open lists of every search, one ordering rule for all entry types: smaller f first, then
+// larger g, then the smaller node index. OpenList is a 4-ary min-heap with lazy deletion (an
+// improved node is pushed again; its stale entries are skipped by the caller when popped);
+// IndexedOpenList keeps one entry per node and moves an improved node up (decrease-key), which
+// A*, weighted A* and JPS use (docs/search.md, "The open list").
 #pragma once
 
 #include <algorithm>
@@ -11,9 +13,10 @@
 
 namespace hvg::search_detail {
 
-/// A* (weight 1) and JPS: f = g + h and g as exact octile counts, f also as a double to compare
-/// fast (compareOctileFiltered).
+/// A* (weight 1) and JPS when a count reaches BoundedOctileEntry's limit: f = g + h and g as
+/// exact octile counts, f also as a double to compare fast (compareOctileFiltered).
 struct OctileEntry {
+  static constexpr int32_t kCountLimit = INT32_MAX;  ///< exact for every count (below 2^31)
   double f;
   double g;
   int32_t fs;
@@ -42,8 +45,38 @@ struct OctileEntry {
   }
 };
 
+/// Theta*, Lazy Theta* and ANYA: Euclidean f and g as doubles.
+struct RealEntry {
+  double f;
+  double g;
+  uint32_t node;
+
+  static bool sameF(const RealEntry& a, const RealEntry& b) { return a.f == b.f; }
+  static bool before(const RealEntry& a, const RealEntry& b) {
+    if (a.f != b.f) return a.f < b.f;
+    if (a.g != b.g) return a.g > b.g;
+    return a.node < b.node;
+  }
+};
+
+/// A* (weight 1) and JPS while every count stays below kCountLimit: f and g as doubles only, in
+/// RealEntry's order. Below that bound two different octile lengths differ by more than their
+/// rounding errors (docs/search.md, "Exact costs"), so comparing the doubles is the exact
+/// comparison. The search checks the bound on every successor and reruns with OctileEntry if it
+/// is ever exceeded.
+struct BoundedOctileEntry : RealEntry {
+  static constexpr int32_t kCountLimit = int32_t{1} << 22;  ///< for every count of g and h
+
+  static BoundedOctileEntry make(int32_t gs, int32_t gd, const OctileLength& h, double weight,
+                                 uint32_t node) {
+    const OctileEntry e = OctileEntry::make(gs, gd, h, weight, node);
+    return {{e.f, e.g, node}};
+  }
+};
+
 /// Weighted A*: f = g + weight * h as a double (its order is a heuristic choice), g exact.
 struct WeightedEntry {
+  static constexpr int32_t kCountLimit = INT32_MAX;  ///< g exact for every count
   double f;
   int32_t gs;
   int32_t gd;
@@ -63,45 +96,56 @@ struct WeightedEntry {
   }
 };
 
-/// Theta*, Lazy Theta* and ANYA: Euclidean f and g as doubles.
-struct RealEntry {
-  double f;
-  double g;
-  uint32_t node;
-
-  static bool sameF(const RealEntry& a, const RealEntry& b) { return a.f == b.f; }
-  static bool before(const RealEntry& a, const RealEntry& b) {
-    if (a.f != b.f) return a.f < b.f;
-    if (a.g != b.g) return a.g > b.g;
-    return a.node < b.node;
-  }
-};
-
-/// A 4-ary min-heap of entries in Entry::before order.
+/// A 4-ary min-heap in Entry::before order holding at most one entry per node, with
+/// decrease-key. Where each node's entry sits is kept in the node's slot (the payload's `heap`
+/// field), which the caller's node memory passes in as `nodes`. Pops the same sequence as
+/// OpenList with its stale entries skipped (the order is total), without pushing or popping
+/// those stale entries.
 template <class Entry>
-class EntryHeap {
+class IndexedOpenList {
  public:
   const Entry& top() const { return heap_.front(); }
   bool empty() const { return heap_.empty(); }
   size_t size() const { return heap_.size(); }
   void clear() { heap_.clear(); }
 
-  void push(const Entry& e) {
-    size_t i = heap_.size();
+  /// Adds the entry of a node that is not in the list.
+  template <class Nodes>
+  void push(const Entry& e, Nodes& nodes) {
     heap_.push_back(e);
-    siftUp(i, e);
+    siftUp(heap_.size() - 1, e, nodes);
   }
-
-  /// Removes and returns the first entry (the list must not be empty). The hole left at the
-  /// root moves down to a leaf along the better children, then the last entry fills it and
-  /// moves up (few steps: it came from the bottom).
-  Entry pop() {
+  /// Replaces the entry of a node in the list (e.node's) by e, usually a better one (a shorter
+  /// g); with weighted f in doubles it may compare after the old entry, so it may move down.
+  template <class Nodes>
+  void update(const Entry& e, Nodes& nodes) {
+    const size_t i = nodes[e.node].heap;
+    if (i > 0 && Entry::before(e, heap_[(i - 1) / kArity]))
+      siftUp(i, e, nodes);
+    else
+      siftDown(i, e, nodes);
+  }
+  /// Removes and returns the first entry (the list must not be empty): the last entry takes
+  /// the root's place and moves down.
+  template <class Nodes>
+  Entry pop(Nodes& nodes) {
     const Entry top = heap_.front();
     const Entry last = heap_.back();
     heap_.pop_back();
+    if (!heap_.empty()) siftDown(0, last, nodes);
+    return top;
+  }
+
+ private:
+  static constexpr size_t kArity = 4;
+  template <class Nodes>
+  void place(size_t i, Entry e, Nodes& nodes) {
+    heap_[i] = e;
+    nodes[e.node].heap = static_cast<uint32_t>(i);
+  }
+  template <class Nodes>
+  void siftDown(size_t i, Entry e, Nodes& nodes) {
     const size_t n = heap_.size();
-    if (n == 0) return top;
-    size_t i = 0;
     while (true) {
       const size_t first = kArity * i + 1;
       if (first >= n) break;
@@ -109,25 +153,50 @@ class EntryHeap {
       size_t best = first;
       for (size_t k = first + 1; k < end; ++k)
         if (Entry::before(heap_[k], heap_[best])) best = k;
-      heap_[i] = heap_[best];
+      if (!Entry::before(heap_[best], e)) break;
+      place(i, heap_[best], nodes);
       i = best;
     }
-    siftUp(i, last);
-    return top;
+    place(i, e, nodes);
   }
-
- private:
-  static constexpr size_t kArity = 4;
-  void siftUp(size_t i, const Entry& e) {
+  template <class Nodes>
+  void siftUp(size_t i, Entry e, Nodes& nodes) {
     while (i > 0) {
       const size_t parent = (i - 1) / kArity;
       if (!Entry::before(e, heap_[parent])) break;
-      heap_[i] = heap_[parent];
+      place(i, heap_[parent], nodes);
       i = parent;
     }
-    heap_[i] = e;
+    place(i, e, nodes);
   }
   std::vector<Entry> heap_;
+};
+
+/// Positions for an IndexedOpenList used without decrease-key: every position goes to one
+/// scratch slot.
+struct UntrackedPositions {
+  struct Slot {
+    uint32_t heap;
+  };
+  Slot scratch;
+  Slot& operator[](uint32_t) { return scratch; }
+};
+
+/// A 4-ary min-heap of entries in Entry::before order (several entries per node allowed).
+template <class Entry>
+class EntryHeap {
+ public:
+  const Entry& top() const { return heap_.top(); }
+  bool empty() const { return heap_.empty(); }
+  size_t size() const { return heap_.size(); }
+  void clear() { heap_.clear(); }
+  void push(const Entry& e) { heap_.push(e, positions_); }
+  /// Removes and returns the first entry (the heap must not be empty).
+  Entry pop() { return heap_.pop(positions_); }
+
+ private:
+  IndexedOpenList<Entry> heap_;
+  UntrackedPositions positions_;
 };
 
 /// The open list: Entry::before order, with entries whose f equals the f last popped (the
