@@ -357,10 +357,10 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   open.push({h[0], 0.0, startState});
 
   // Line-of-sight tests of one expansion go to the pool when there are at least parallelTests
-  // of them (each is 0.05-1 us; a hand-off to a sleeping worker costs a few us).
+  // of them: smaller fan-outs lost to one thread on 2 cores (docs/concurrency.md).
   const bool parallel = pool && pool->size() > 1;
   const size_t workers = parallel ? size_t{4} * pool->size() : 1;
-  const size_t parallelTests = std::max<size_t>(1, parallelThreshold / 4);
+  const size_t parallelTests = std::max<size_t>(1, parallelThreshold * 4);
   // The tests of one expansion, in candidate order.
   struct Test {
     double g;         // g(u) + |uv|

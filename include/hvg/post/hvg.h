@@ -23,7 +23,7 @@ struct HvgOptions {
   bool recordGraph = false;   ///< fill HvgResult::graph (for drawing and debugging)
   /// Size rule for handing work to the pool (never timing or thread count, so results do not
   /// change): the scans when there are at least 2 x this many, the line-of-sight tests of one
-  /// A* expansion when there are at least this / 4; smaller work runs on the calling thread.
+  /// A* expansion when there are at least 4 x this many; smaller work runs on the calling thread.
   size_t parallelThreshold = 1024;
   /// Graphs with at least this many vertices skip candidates hidden by nearby blocked cells
   /// (exact: the same path and edges, fewer line-of-sight tests; docs/algorithm.md).
