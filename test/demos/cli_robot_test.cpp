@@ -18,27 +18,14 @@
 #include "hvg/io/movingai.h"
 #include "hvg/io/ros_map.h"
 #include "support/clearance.h"
+#include "support/cli_run.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string readText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using hvg::test_cli::CliRun;
+using hvg::test_cli::readText;
 
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
@@ -57,33 +44,8 @@ hvg::Path jsonPath(const nlohmann::json& j) {
   return p;
 }
 
-class CliRobotTest : public ::testing::Test {
+class CliRobotTest : public hvg::test_cli::CliFixture {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("hvg_cli_robot_test_") + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-
-  // Runs bin/hvg with args in folder `in` (default: the test's folder).
-  CliRun hvg(const std::vector<std::string>& args, const fs::path& in = {}) {
-    std::string cmd =
-        "cd " + quote((in.empty() ? dir_ : in).string()) + " && " + quote(HVG_BIN_DIR "/hvg");
-    for (const std::string& a : args) cmd += " " + quote(a);
-    cmd += " >" + quote((dir_ / "stdout.txt").string()) + " 2>" +
-           quote((dir_ / "stderr.txt").string());
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readText(dir_ / "stdout.txt");
-    r.err = readText(dir_ / "stderr.txt");
-    return r;
-  }
-
   std::string write(const std::string& name, const std::string& bytes) const {
     std::ofstream(dir_ / name, std::ios::binary) << bytes;
     return (dir_ / name).string();
@@ -116,8 +78,6 @@ class CliRobotTest : public ::testing::Test {
     EXPECT_EQ(r.code, 0) << r.err;
     return r.code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
   }
-
-  fs::path dir_;
 };
 
 TEST_F(CliRobotTest, DocsExamplesRunAsWritten) {

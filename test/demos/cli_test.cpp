@@ -18,6 +18,7 @@
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/path_validator.h"
 #include "hvg/geometry/point.h"
+#include "support/cli_run.h"
 #include "support/test_support.h"
 
 namespace hvg {
@@ -25,54 +26,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string readText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using test_cli::CliRun;
+using test_cli::readText;
 
 void writeText(const fs::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
   out << text;
 }
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-class CliTest : public ::testing::Test {
+class CliTest : public test_cli::CliFixture {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / (std::string("hvg_cli_test_") + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-
-  // Runs bin/hvg with args in dir_, capturing stdout, stderr and the exit code.
-  CliRun hvg(const std::vector<std::string>& args) {
-    std::string cmd = "cd " + quote(dir_.string()) + " && " + quote(HVG_BIN_DIR "/hvg");
-    for (const std::string& a : args) cmd += " " + quote(a);
-    cmd += " >" + quote((dir_ / "stdout.txt").string()) + " 2>" +
-           quote((dir_ / "stderr.txt").string());
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readText(dir_ / "stdout.txt");
-    r.err = readText(dir_ / "stderr.txt");
-    return r;
-  }
-
   fs::path file(const std::string& name) const { return dir_ / name; }
 
   // A 12 x 8 map with a wall, a pinch and a pocket, and a scenario of 6 queries on it.
@@ -105,8 +68,6 @@ class CliTest : public ::testing::Test {
     writeText(file("small.map.scen"), text);
     return file("small.map.scen").string();
   }
-
-  fs::path dir_;
 };
 
 std::vector<std::string> split(const std::string& text, char sep) {
