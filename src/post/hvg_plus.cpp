@@ -196,14 +196,15 @@ HvgResult HvgPlus::run(const Grid& grid, const Path& path) {
     if (!isLattice(g)) candidate.push_back(g);
     candidate.front() = s;  // the input's own doubles at the ends
     candidate.back() = g;
+    // Valid on the map itself (a path valid on the corridor, which only has more blocked cells,
+    // always is: docs/algorithm.md); checked all the same, and again after a re-tautening.
     if (validatePath(grid, candidate).valid()) {
-      if (!isLattice(s) || !isLattice(g)) candidate = engine_.run(grid, candidate).path;
+      const bool joined = !isLattice(s) || !isLattice(g);
+      if (joined) candidate = engine_.run(grid, candidate).path;
       stats_.corridorLength = pathLength(candidate);
-      // Strictly shorter for certain (exact on lattice paths), and valid on the map itself (a
-      // path valid on the corridor, which only has more blocked cells, always is:
-      // docs/algorithm.md); checked again all the same.
+      // Strictly shorter for certain (exact on lattice paths).
       if (isNotLonger(candidate, r.path) && !isNotLonger(r.path, candidate) &&
-          validatePath(grid, candidate).valid()) {
+          (!joined || validatePath(grid, candidate).valid())) {
         r.path = std::move(candidate);
         r.length = stats_.corridorLength;
         stats_.improved = true;
