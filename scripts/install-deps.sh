@@ -5,7 +5,7 @@ set -euo pipefail
 PACKAGES=(
   cmake ninja-build g++ pkg-config
   libompl-dev libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libboost-filesystem-dev
-  libboost-program-options-dev libboost-serialization-dev libboost-system-dev
+  libboost-serialization-dev libboost-system-dev
   libgtest-dev libbenchmark-dev libpng-dev libcairo2-dev nlohmann-json3-dev libcli11-dev
   libyaml-cpp-dev doxygen python3-matplotlib time
   clang-format-14 clang-tidy-14 clang-14 libclang-rt-14-dev
