@@ -130,6 +130,7 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path) {
   r.stats.edgesKept = found.edgesKept;
   r.stats.edgesShadowed = found.shadowed;
   r.stats.expanded = found.expanded;
+  r.stats.candidates = found.candidates;
   r.stats.graphMicros = found.graphMicros;
   r.stats.searchMicros = found.searchMicros;
 

@@ -450,6 +450,7 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
     }
     const std::vector<uint32_t>& cand = *candidates;
     const size_t m = cand.size();
+    out.candidates += m;
 
     // Filter every candidate edge of u (tangent, wedge, bounds, shadows) on this thread: cheap,
     // and it leaves the line-of-sight tests, in candidate order.

@@ -129,7 +129,8 @@ struct GraphSearch {
   std::vector<size_t> vertexPath;  ///< indices into the vertices, s to g
   size_t edgesTested = 0;
   size_t edgesKept = 0;
-  size_t shadowed = 0;  ///< candidates rejected by the shadows, without a line-of-sight test
+  size_t shadowed = 0;    ///< candidates rejected by the shadows, without a line-of-sight test
+  size_t candidates = 0;  ///< candidate vertices the expansions looked at
   size_t expanded = 0;
   double graphMicros = 0.0;   ///< candidate filtering and line-of-sight tests
   double searchMicros = 0.0;  ///< the rest of A*

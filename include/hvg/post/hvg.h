@@ -44,7 +44,10 @@ struct HvgStats {
   /// Candidate edges rejected without a line-of-sight test because the blocked cells near the
   /// expanded vertex hide them (large graphs only; docs/algorithm.md, "Shadows and buckets").
   size_t edgesShadowed = 0;
-  size_t expanded = 0;        ///< A* states expanded
+  size_t expanded = 0;  ///< A* states expanded
+  /// Candidate vertices the expansions looked at (before the cheap filters; the hot loop's
+  /// length, docs/algorithm.md "Where the time goes").
+  size_t candidates = 0;
   double scanMicros = 0.0;    ///< crossings, scans and V_HVG
   double graphMicros = 0.0;   ///< edge candidates and line-of-sight tests (made during A*)
   double searchMicros = 0.0;  ///< the rest of A*
