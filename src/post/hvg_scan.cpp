@@ -66,27 +66,39 @@ std::pair<size_t, bool> scanBits(const uint64_t* p, const uint64_t* q, size_t wo
 
 }  // namespace
 
-ScanStop scanLine(const Grid& grid, const Vertex& from, int dir, bool stopAtFrom) {
+namespace {
+
+// scanLine's work, written straight into `out` (returning the 12-byte stop made the compiler
+// store its fields apart and reload them as one word: a store-forwarding stall per scan).
+void scanInto(const Grid& grid, const Vertex& from, int dir, bool stopAtFrom, ScanStop& out) {
   if (!grid.contains(from) || grid.empty())
     throw Error("HVG scan from (" + std::to_string(from.x) + ", " + std::to_string(from.y) +
                 ") outside the " + std::to_string(grid.width()) + " x " +
                 std::to_string(grid.height()) + " map");
-  ScanStop stop;
   if (dir == kE || dir == kW) {
     const auto [j, corner] =
         scanBits(grid.rowBits(from.y - 1), grid.rowBits(from.y), grid.rowWords(),
                  static_cast<size_t>(from.x) + 1, dir == kE, stopAtFrom);
-    stop.at = Vertex{static_cast<int32_t>(j) - 1, from.y};
-    stop.corner = corner;
+    out.at.x = static_cast<int32_t>(j) - 1;
+    out.at.y = from.y;
+    out.corner = corner;
   } else if (dir == kN || dir == kS) {
     const auto [j, corner] =
         scanBits(grid.columnBits(from.x - 1), grid.columnBits(from.x), grid.columnWords(),
                  static_cast<size_t>(from.y) + 1, dir == kN, stopAtFrom);
-    stop.at = Vertex{from.x, static_cast<int32_t>(j) - 1};
-    stop.corner = corner;
+    out.at.x = from.x;
+    out.at.y = static_cast<int32_t>(j) - 1;
+    out.corner = corner;
   } else {
     throw Error("HVG scan direction " + std::to_string(dir) + " is not an axis direction");
   }
+}
+
+}  // namespace
+
+ScanStop scanLine(const Grid& grid, const Vertex& from, int dir, bool stopAtFrom) {
+  ScanStop stop;
+  scanInto(grid, from, dir, stopAtFrom, stop);
   return stop;
 }
 
@@ -116,7 +128,36 @@ void addOrigins(const std::vector<LineCrossing>& crossings, bool horizontal,
   }
 }
 
+// One stable counting pass of v into out by key(v) - lo, keys in [lo, lo + range).
+template <class Key>
+void countingPass(const std::vector<Vertex>& v, std::vector<Vertex>& out, int32_t lo, size_t range,
+                  Key key) {
+  std::vector<uint32_t> next(range + 1, 0);
+  for (const Vertex& a : v) ++next[static_cast<size_t>(key(a) - lo) + 1];
+  for (size_t k = 0; k < range; ++k) next[k + 1] += next[k];
+  out.resize(v.size());
+  for (const Vertex& a : v) out[next[static_cast<size_t>(key(a) - lo)]++] = a;
+}
+
+// Sorted by (y, x) without repeats: two stable counting passes (x, then y) when the box of the
+// vertices is small next to their number, as for scan stops along a path; std::sort otherwise.
 void sortUnique(std::vector<Vertex>& v) {
+  if (v.size() > 32) {
+    Vertex lo = v.front(), hi = v.front();
+    for (const Vertex& a : v) {
+      lo = {std::min(lo.x, a.x), std::min(lo.y, a.y)};
+      hi = {std::max(hi.x, a.x), std::max(hi.y, a.y)};
+    }
+    const auto w = static_cast<size_t>(int64_t{hi.x} - lo.x + 1);
+    const auto h = static_cast<size_t>(int64_t{hi.y} - lo.y + 1);
+    if (w <= 4 * v.size() && h <= 4 * v.size()) {
+      std::vector<Vertex> byX;
+      countingPass(v, byX, lo.x, w, [](const Vertex& a) { return a.x; });
+      countingPass(byX, v, lo.y, h, [](const Vertex& a) { return a.y; });
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+      return;
+    }
+  }
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
@@ -137,7 +178,7 @@ std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& 
   std::vector<ScanStop> stops(n);
   auto scan = [&](size_t lo, size_t hi) {
     for (size_t t = lo; t < hi; ++t)
-      stops[t] = scanLine(grid, origins[t].from, origins[t].dir, origins[t].stopAtFrom);
+      scanInto(grid, origins[t].from, origins[t].dir, origins[t].stopAtFrom, stops[t]);
   };
   if (pool && pool->size() > 1 && n >= 2 * parallelThreshold)
     pool->parallelFor(0, n, (n + size_t{4} * pool->size() - 1) / (size_t{4} * pool->size()), scan);

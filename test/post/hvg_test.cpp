@@ -9,6 +9,7 @@
 #include <memory>
 #include <queue>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -450,6 +451,52 @@ TEST(Hvg, RepeatedCrossingsAreDroppedAsGenerated) {
               1e-9);
   // At most one crossing per (line, position) of the path's box, each family.
   EXPECT_LE(r.stats.scanOrigins, 2U * 201U * 401U);
+}
+
+// The crossings (bucketed by line) and the corner families (counting-sorted) against std::set on
+// the same input: sorted by (line, position) and (y, x), no repeats, nothing lost. Random lattice
+// walks with repeats and long straight moves, and non-lattice polylines.
+TEST(HvgScan, CrossingsAndFamiliesAreSortedSetsOfTheirInputs) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 20 + static_cast<int>(rng() % 60);
+    const int h = 20 + static_cast<int>(rng() % 60);
+    const Grid grid = test::randomGrid(w, h, 0.15 + 0.05 * (trial % 5), 100 + trial);
+    Path path;
+    for (int i = 0; i < 40; ++i) {
+      const bool lattice = trial % 3 != 0;
+      const double x = lattice ? static_cast<double>(rng() % (w + 1)) : (rng() % (100 * w)) / 100.0;
+      const double y = lattice ? static_cast<double>(rng() % (h + 1)) : (rng() % (100 * h)) / 100.0;
+      path.push_back({x, y});
+      if (i % 7 == 3) path.push_back(path[path.size() - 2]);  // go back: repeated crossings
+    }
+    const detail::PathCrossings pc = detail::pathCrossings(path);
+    for (const auto* family : {&pc.horizontal, &pc.vertical}) {
+      std::set<std::pair<int32_t, int64_t>> want;
+      for (const detail::LineCrossing& c : *family) want.insert({c.line, c.pos2});
+      ASSERT_EQ(want.size(), family->size()) << "trial " << trial << ": repeated crossings";
+      size_t k = 0;
+      for (const auto& [line, pos2] : want) {
+        ASSERT_EQ((*family)[k].line, line) << "trial " << trial << " crossing " << k;
+        ASSERT_EQ((*family)[k].pos2, pos2) << "trial " << trial << " crossing " << k;
+        ++k;
+      }
+    }
+    const std::vector<detail::ScanOrigin> origins = detail::scanOrigins(pc);
+    const std::vector<ScanStop> stops = detail::runScans(grid, origins, nullptr, SIZE_MAX);
+    const std::vector<Vertex> corners = detail::pathCorners(grid, pc);
+    const detail::CornerFamilies f = detail::cornerFamilies(grid, origins, stops, corners);
+    std::set<Vertex> wantH, wantV;
+    for (size_t t = 0; t < origins.size(); ++t)
+      if (stops[t].corner) (origins[t].horizontal ? wantH : wantV).insert(stops[t].at);
+    for (const Vertex& v : corners)
+      if (grid.isConvexCorner(v.x, v.y)) {
+        wantH.insert(v);
+        wantV.insert(v);
+      }
+    EXPECT_EQ(std::vector<Vertex>(wantH.begin(), wantH.end()), f.horizontal) << "trial " << trial;
+    EXPECT_EQ(std::vector<Vertex>(wantV.begin(), wantV.end()), f.vertical) << "trial " << trial;
+  }
 }
 
 TEST(Hvg, RefusesPathsWithTooManyCrossings) {
