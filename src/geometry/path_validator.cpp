@@ -1,5 +1,6 @@
 #include "hvg/geometry/path_validator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -26,6 +27,23 @@ PathCheck fail(PathRule rule, size_t index, std::string message, SegmentCheck se
   return c;
 }
 
+// A unit move between lattice points inside the map that the segment rules allow: along an edge
+// with a free cell beside it, or across a free cell. (checkSegment's answer for such a segment;
+// the common case of grid paths, decided without the walk. False says nothing.)
+bool unitMoveAllowed(const Grid& grid, const Point& a, const Point& b) {
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  if (std::abs(dx) > 1.0 || std::abs(dy) > 1.0 || !isLattice(a) || !isLattice(b)) return false;
+  if (a.x < 0 || a.y < 0 || b.x < 0 || b.y < 0 || std::max(a.x, b.x) > grid.width() ||
+      std::max(a.y, b.y) > grid.height())
+    return false;
+  const int x = static_cast<int>(std::min(a.x, b.x));
+  const int y = static_cast<int>(std::min(a.y, b.y));
+  if (dy == 0) return grid.free(x, y) || grid.free(x, y - 1);
+  if (dx == 0) return grid.free(x, y) || grid.free(x - 1, y);
+  return grid.free(x, y);
+}
+
 }  // namespace
 
 PathCheck validatePath(const Grid& grid, const Path& path) {
@@ -49,7 +67,7 @@ PathCheck validatePath(const Grid& grid, const Path& path) {
     const Point& a = path[at[k - 1]];
     const Point& b = path[at[k]];
     const size_t seg = at[k] - 1;
-    const SegmentCheck s = checkSegment(grid, a, b);
+    const SegmentCheck s = unitMoveAllowed(grid, a, b) ? SegmentCheck{} : checkSegment(grid, a, b);
     if (!s.valid()) {
       const bool cross = s.rule == SegmentRule::kCrossesBlockedCell;
       std::string where = cross ? " at cell (" : " at (";

@@ -181,6 +181,12 @@ TEST(PathValidator, RandomPathsAgainstTheRules) {
         p.push_back({static_cast<double>(rng() % 25) / 4.0, static_cast<double>(rng() % 25) / 4.0});
         if (rng() % 2) p.back() = {std::round(p.back().x), std::round(p.back().y)};
       }
+      if (t % 3 == 1) {  // a walk of unit moves (a grid path), border and outside included
+        p = {{static_cast<double>(rng() % 8) - 1.0, static_cast<double>(rng() % 8) - 1.0}};
+        for (int i = 0; i < 6; ++i)
+          p.push_back({p.back().x + static_cast<double>(static_cast<int>(rng() % 3) - 1),
+                       p.back().y + static_cast<double>(static_cast<int>(rng() % 3) - 1)});
+      }
       if (t % 3 == 0) {  // a bend at a pinch, from and to points near it
         std::vector<Vertex> pinches;
         for (int y = 1; y < 6; ++y)
