@@ -113,6 +113,7 @@ nlohmann::ordered_json queryJson(const Grid& grid, const QueryNames& names, cons
         {"edges_tested", h.edgesTested},
         {"edges_kept", h.edgesKept},
         {"expanded", h.expanded},
+        {"candidates", h.candidates},
         {"graph_length", std::isfinite(h.graphLength) ? nlohmann::ordered_json(h.graphLength)
                                                       : nlohmann::ordered_json(nullptr)},
         {"returned_input", h.returnedInput},

@@ -266,6 +266,8 @@ TEST_F(CliTest, PlanJsonHasAValidShortPath) {
         const auto& h = j.at("postprocessing").at("hvg");
         EXPECT_GT(h.at("graph_vertices").get<int>(), 0);
         EXPECT_GE(h.at("scan_micros").get<double>(), 0.0);
+        // Every test is of a candidate the expansions looked at.
+        EXPECT_GE(h.at("candidates").get<long>(), h.at("edges_tested").get<long>());
       } else if (post == "none") {
         EXPECT_EQ(path, gridPath);
       }
