@@ -1,6 +1,7 @@
 // Internal pieces of the HVG engine shared by src/post/hvg*.cpp (not installed, not public API).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -11,6 +12,21 @@
 #include "hvg/util/thread_pool.h"
 
 namespace hvg::detail {
+
+/// One stable counting pass: out holds `in` ordered by key(x), keys in [lo, lo + span). Returns
+/// where each key's run starts in out (span + 1 offsets, the last |in|). O(|in| + span): for the
+/// crossings and scan stops of a path, whose keys (lattice lines) span a few times their number.
+template <class T, class Key>
+std::vector<uint32_t> countingPass(const std::vector<T>& in, std::vector<T>& out, int64_t lo,
+                                   size_t span, Key key) {
+  std::vector<uint32_t> start(span + 1, 0);
+  for (const T& a : in) ++start[static_cast<size_t>(key(a) - lo) + 1];
+  for (size_t k = 0; k < span; ++k) start[k + 1] += start[k];
+  std::vector<uint32_t> next(start.begin(), start.end() - 1);
+  out.resize(in.size());
+  for (const T& a : in) out[next[static_cast<size_t>(key(a) - lo)]++] = a;
+  return start;
+}
 
 /// A point where the path meets a lattice line: the horizontal line y = line (position along it
 /// = x) or the vertical line x = line (position = y). pos2 = 2 i when the position is the integer

@@ -78,24 +78,6 @@ double crossingAt(FramePoint a, FramePoint b, int64_t k, int64_t pos2) {
   return std::min(std::max(u, lo + 1e-9), lo + 1 - 1e-9);  // keep the decided interval
 }
 
-// Crossings without repeats, on lines vLo .. vLo + lines - 1, in (line, pos2) order: counted into
-// one bucket per line (a path meets most lines a few times), each bucket sorted by position. The
-// caller keeps `lines` within a few times the crossings, so the buckets cost no more than they.
-std::vector<LineCrossing> sortedByLine(const std::vector<LineCrossing>& in, int64_t vLo,
-                                       uint64_t lines) {
-  std::vector<uint32_t> start(lines + 1, 0);
-  for (const LineCrossing& c : in) ++start[static_cast<uint64_t>(c.line - vLo) + 1];
-  for (uint64_t k = 0; k < lines; ++k) start[k + 1] += start[k];
-  std::vector<LineCrossing> out(in.size());
-  std::vector<uint32_t> next(start.begin(), start.end() - 1);
-  for (const LineCrossing& c : in) out[next[static_cast<uint64_t>(c.line - vLo)]++] = c;
-  auto byPos = [](const LineCrossing& a, const LineCrossing& b) { return a.pos2 < b.pos2; };
-  for (uint64_t k = 0; k < lines; ++k)
-    if (start[k + 1] - start[k] > 1)
-      std::sort(out.begin() + start[k], out.begin() + start[k + 1], byPos);
-  return out;
-}
-
 // Crossings with the lines of one family (horizontal = lines y = k). Repeats are dropped as they
 // are generated (a bit per (line, pos2) of the path's box) when that bitmap is at most
 // kMaxSeenBits, so memory grows with the distinct crossings, not with the path's length.
@@ -153,7 +135,18 @@ std::vector<LineCrossing> crossings(const Path& path, bool horizontal) {
       add(k, pos2, crossingAt(a, b, k, pos2));
     }
   }
-  if (dedupe && lines <= 4 * out.size() + 64) return sortedByLine(out, vLo, lines);
+  // In (line, pos2) order. Without repeats (dedupe) and with few lines per crossing: a bucket per
+  // line, each sorted by position; otherwise a stable sort keeps the first of equal crossings.
+  if (dedupe && lines <= 4 * out.size() + 64) {
+    std::vector<LineCrossing> sorted;
+    const std::vector<uint32_t> start =
+        countingPass(out, sorted, vLo, lines, [](const LineCrossing& c) { return c.line; });
+    auto byPos = [](const LineCrossing& a, const LineCrossing& b) { return a.pos2 < b.pos2; };
+    for (uint64_t k = 0; k < lines; ++k)
+      if (start[k + 1] - start[k] > 1)
+        std::sort(sorted.begin() + start[k], sorted.begin() + start[k + 1], byPos);
+    return sorted;
+  }
   std::stable_sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

@@ -128,18 +128,7 @@ void addOrigins(const std::vector<LineCrossing>& crossings, bool horizontal,
   }
 }
 
-// One stable counting pass of v into out by key(v) - lo, keys in [lo, lo + range).
-template <class Key>
-void countingPass(const std::vector<Vertex>& v, std::vector<Vertex>& out, int32_t lo, size_t range,
-                  Key key) {
-  std::vector<uint32_t> next(range + 1, 0);
-  for (const Vertex& a : v) ++next[static_cast<size_t>(key(a) - lo) + 1];
-  for (size_t k = 0; k < range; ++k) next[k + 1] += next[k];
-  out.resize(v.size());
-  for (const Vertex& a : v) out[next[static_cast<size_t>(key(a) - lo)]++] = a;
-}
-
-// Sorted by (y, x) without repeats: two stable counting passes (x, then y) when the box of the
+// Sorted by (y, x) without repeats: two counting passes (x, then y) when the box of the
 // vertices is small next to their number, as for scan stops along a path; std::sort otherwise.
 void sortUnique(std::vector<Vertex>& v) {
   if (v.size() > 32) {
