@@ -25,10 +25,11 @@ double micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
 }
 
-// A grid of the map's size with every cell blocked.
+// A grid of the map's size with every cell blocked (set in place: no byte per cell on the side).
 Grid allBlocked(int width, int height) {
-  return Grid(width, height,
-              std::vector<uint8_t>(static_cast<size_t>(width) * static_cast<size_t>(height), 1));
+  Grid g(width, height);
+  if (!g.empty()) g.setBlockedRect(0, 0, width - 1, height - 1, true);
+  return g;
 }
 
 // The lattice vertex the search starts from for an end p of the path: p itself if it is a
