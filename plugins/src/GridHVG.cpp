@@ -412,11 +412,7 @@ namespace ompl
                 if (!engine_ && !hvgPlus_)
                     engine_ = base::GridMap::makeEngine(threads_, true);
                 if (!plus_ && hvgPlus_)
-                {
-                    hvg::HvgOptions options;  // threads_ is checked by setThreads()
-                    options.threads = threads_;
-                    plus_ = std::make_unique<hvg::HvgPlus>(options);
-                }
+                    plus_ = base::GridMap::makeHvgPlus(threads_, true);
                 try
                 {
                     hvg::HvgResult result = hvgPlus_ ? plus_->run(grid, gridPath) : engine_->run(grid, gridPath);

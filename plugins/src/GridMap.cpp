@@ -330,16 +330,29 @@ namespace ompl
             return checker ? checker->getGridMap() : nullptr;
         }
 
+        namespace
+        {
+            hvg::HvgOptions engineOptions(const char *caller, unsigned threads, bool validateInput)
+            {
+                if (threads > GridMap::MAX_THREADS)
+                    throw Exception(std::string(caller) + ": " + std::to_string(threads) +
+                                    " threads requested; the range is 0 (one per hardware thread) to " +
+                                    std::to_string(GridMap::MAX_THREADS));
+                hvg::HvgOptions options;
+                options.threads = threads;
+                options.validateInput = validateInput;
+                return options;
+            }
+        }  // namespace
+
         std::unique_ptr<hvg::HvgEngine> GridMap::makeEngine(unsigned threads, bool validateInput)
         {
-            if (threads > MAX_THREADS)
-                throw Exception("GridMap::makeEngine: " + std::to_string(threads) +
-                                " threads requested; the range is 0 (one per hardware thread) to " +
-                                std::to_string(MAX_THREADS));
-            hvg::HvgOptions options;
-            options.threads = threads;
-            options.validateInput = validateInput;
-            return std::make_unique<hvg::HvgEngine>(options);
+            return std::make_unique<hvg::HvgEngine>(engineOptions("GridMap::makeEngine", threads, validateInput));
+        }
+
+        std::unique_ptr<hvg::HvgPlus> GridMap::makeHvgPlus(unsigned threads, bool validateInput)
+        {
+            return std::make_unique<hvg::HvgPlus>(engineOptions("GridMap::makeHvgPlus", threads, validateInput));
         }
     }  // namespace base
 }  // namespace ompl

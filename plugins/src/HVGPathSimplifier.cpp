@@ -104,12 +104,7 @@ namespace ompl
             if (!engine_ && !plus)
                 engine_ = base::GridMap::makeEngine(threads_, false);  // validated above, with the message
             if (!plus_ && plus)
-            {
-                hvg::HvgOptions options;  // threads_ is checked by setThreads()
-                options.threads = threads_;
-                options.validateInput = false;
-                plus_ = std::make_unique<hvg::HvgPlus>(options);
-            }
+                plus_ = base::GridMap::makeHvgPlus(threads_, false);  // validated above, with the message
             hvg::HvgResult result;
             try
             {

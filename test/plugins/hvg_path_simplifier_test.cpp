@@ -28,6 +28,7 @@
 #include "hvg/io/movingai.h"
 #include "hvg/post/hvg.h"
 #include "hvg/search/planners.h"
+#include "hvg/util/error.h"
 #include "hvg_ompl/GridMap.h"
 #include "hvg_ompl/GridSetup.h"
 #include "hvg_ompl/HVGPathSimplifier.h"
@@ -467,6 +468,18 @@ TEST(SimplifierThreads, CountsAreBounded) {
   EXPECT_THROW(simplifier.setThreads(ob::GridMap::MAX_THREADS + 1), ompl::Exception);
   EXPECT_THROW(simplifier.setThreads(static_cast<unsigned>(-1)), ompl::Exception);
   EXPECT_EQ(simplifier.getThreads(), ob::GridMap::MAX_THREADS);
+}
+
+TEST(SimplifierThreads, EngineFactoriesShareTheBound) {
+  EXPECT_NE(ob::GridMap::makeEngine(ob::GridMap::MAX_THREADS, true), nullptr);
+  EXPECT_NE(ob::GridMap::makeHvgPlus(ob::GridMap::MAX_THREADS, false), nullptr);
+  EXPECT_THROW(ob::GridMap::makeEngine(ob::GridMap::MAX_THREADS + 1, true), ompl::Exception);
+  EXPECT_THROW(ob::GridMap::makeHvgPlus(ob::GridMap::MAX_THREADS + 1, true), ompl::Exception);
+  // validateInput reaches the engine: without it an invalid path is not reported as such.
+  const hvg::Grid grid = hvg::gridFromRows({"...", ".#.", "..."});
+  const hvg::Path through{{0.5, 1.5}, {2.5, 1.5}};
+  EXPECT_THROW(ob::GridMap::makeHvgPlus(1, true)->run(grid, through), hvg::Error);
+  EXPECT_NO_THROW(ob::GridMap::makeHvgPlus(1, false)->run(grid, through));
 }
 
 TEST(SimplifierWorldFrame, FineResolutionPathsWrapCornersExactly) {

@@ -18,6 +18,7 @@
 #include "hvg/io/image.h"
 #include "hvg/io/ros_map.h"
 #include "hvg/post/hvg.h"
+#include "hvg/post/hvg_plus.h"
 
 namespace ompl
 {
@@ -221,6 +222,10 @@ namespace ompl
                 \e validateInput false, the caller has validated the paths (and reported why not).
                 Throws ompl::Exception if threads > MAX_THREADS. */
             static std::unique_ptr<hvg::HvgEngine> makeEngine(unsigned threads, bool validateInput);
+
+            /** \brief As makeEngine(), an hvg::HvgPlus (HVG, then ANYA) whose HVG engine has the
+                same options. Throws ompl::Exception if threads > MAX_THREADS. */
+            static std::unique_ptr<hvg::HvgPlus> makeHvgPlus(unsigned threads, bool validateInput);
 
         private:
             /** Linear interpolation, by x-y arc length, of the coordinates beyond x and y of the
