@@ -44,15 +44,10 @@ d::GraphSearch graphSearch(const hvg::Grid& grid, const hvg::Path& path, double 
 }
 
 std::vector<std::string> defaultMaps() {
-  const std::filesystem::path root(HVG_SHARED_MAPS_DIR);
-  std::vector<std::string> maps;
-  if (std::filesystem::is_directory(root / "street" / "512"))
-    for (const auto& e : std::filesystem::directory_iterator(root / "street" / "512"))
-      if (e.path().extension() == ".map") maps.push_back(e.path().string());
-  std::sort(maps.begin(), maps.end());
+  const std::string root = HVG_SHARED_MAPS_DIR;
+  std::vector<std::string> maps = hvg::bench::listMaps(root + "/street/512");
   for (const char* m : {"random512-10-0.map", "random512-40-0.map"})
-    if (std::filesystem::exists(root / "random" / m))
-      maps.push_back((root / "random" / m).string());
+    for (const std::string& f : hvg::bench::listMaps(root + "/random", m)) maps.push_back(f);
   return maps;
 }
 

@@ -87,11 +87,7 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "simplify_bench: no folder %s\n", streetDir.c_str());
         return 1;
     }
-    std::vector<std::string> maps;
-    for (const auto &entry : std::filesystem::directory_iterator(streetDir))
-        if (entry.path().extension() == ".map")
-            maps.push_back(entry.path().string());
-    std::sort(maps.begin(), maps.end());
+    const std::vector<std::string> maps = hvg::bench::listMaps(streetDir);
 
     ompl::RNG::setSeed(1);
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
