@@ -6,7 +6,7 @@ k x k block, every query's coordinates are multiplied by k (the lattice vertex (
 Used to measure HVG on 1024 x 1024 street maps built from the 512 ones (docs/algorithm.md,
 "Map size"):
 
-    scripts/scale_maps.py /work/shared/maps/street/512 /tmp/street1024
+    scripts/scale_maps.py ../shared/maps/street/512 /tmp/street1024
 
 Each X_512.map becomes X_512x2.map (and .map.scen) in the output folder. The scaled length is the
 old octile length times k, an upper bound of the new octile optimum (the finer lattice can do
