@@ -20,12 +20,12 @@ hvg_bench_add(search_bench search_bench.cpp benchmark::benchmark)
 hvg_bench_add(baselines_bench baselines_bench.cpp)
 hvg_bench_add(thread_pool_bench thread_pool_bench.cpp benchmark::benchmark)
 hvg_bench_add(paper_bench paper_bench.cpp)
-# The engine's named steps (src/post/hvg_internal.h), one Google Benchmark each.
+# The engine's named steps (src/engine/hvg_internal.h), one Google Benchmark each.
 hvg_bench_add(phase_bench phase_bench.cpp benchmark::benchmark)
-target_include_directories(phase_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/post)
+target_include_directories(phase_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/engine)
 # Where the graph phase's work goes per map (docs/algorithm.md, "Where the time goes").
 hvg_bench_add(hvg_structure_bench hvg_structure_bench.cpp)
-target_include_directories(hvg_structure_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/post)
+target_include_directories(hvg_structure_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/engine)
 if(HVG_BUILD_OMPL)
   hvg_bench_add(simplify_bench ompl/simplify_bench.cpp hvg::ompl)
 endif()

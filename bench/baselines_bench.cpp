@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "hvg/domain/random_map.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/io/movingai.h"
 #include "hvg/post/greedy.h"
-#include "hvg/post/hvg.h"
 #include "hvg/post/string_pull.h"
 #include "hvg/search/anya.h"
 #include "hvg/search/astar.h"

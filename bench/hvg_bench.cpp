@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "hvg/domain/lattice_moves.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/domain/random_map.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/io/movingai.h"
-#include "hvg/post/hvg.h"
 #include "hvg/search/astar.h"
 #include "hvg/util/error.h"
 #include "support/bench_support.h"

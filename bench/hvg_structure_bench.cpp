@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "hvg/engine/hvg.h"
 #include "hvg/io/movingai.h"
-#include "hvg/post/hvg.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"
 #include "hvg_internal.h"

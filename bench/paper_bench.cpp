@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "hvg/engine/hvg.h"
 #include "hvg/io/movingai.h"
-#include "hvg/post/hvg.h"
 #include "hvg/post/hvg_plus.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"

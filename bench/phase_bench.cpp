@@ -1,4 +1,4 @@
-// Algorithm 1's named steps (src/post/hvg_internal.h), each timed alone on fixed inputs so a
+// Algorithm 1's named steps (src/engine/hvg_internal.h), each timed alone on fixed inputs so a
 // regression in one step shows up in one number: an A* path across randomMap(N, N, 40 %, seed 0)
 // between the first solvable bench::EdgePairs pair, N = 512 and 2000, one thread.
 // Usage: phase_bench [--benchmark_repetitions=5 --benchmark_report_aggregates_only=true]
@@ -9,9 +9,9 @@
 #include <memory>
 #include <vector>
 
+#include "hvg/domain/line_of_sight.h"
 #include "hvg/domain/random_map.h"
-#include "hvg/geometry/line_of_sight.h"
-#include "hvg/post/hvg.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/search/astar.h"
 #include "hvg_internal.h"
 #include "support/bench_support.h"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "hvg/domain/random_map.h"
-#include "hvg/post/hvg.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/search/astar.h"
 #include "hvg/util/thread_pool.h"
 #include "support/bench_support.h"

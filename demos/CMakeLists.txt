@@ -1,8 +1,6 @@
-# The hvg command line (bin/hvg), the drawing library hvg_render and the demos.
+# The drawing library hvg_render (used by bin/hvg too) and the demos.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)  # GLOBAL: test/demos draws too
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
 
 # Pictures with cairo (PNG and SVG). Not part of the engine library.
 add_library(hvg_render STATIC render/render.cpp)
@@ -10,27 +8,6 @@ add_library(hvg::render ALIAS hvg_render)
 target_include_directories(hvg_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hvg_render PUBLIC hvg::hvg PRIVATE PkgConfig::CAIRO)
 hvg_warnings(hvg_render)
-
-set(HVG_CLI_SOURCES
-    hvg/cli.cpp
-    hvg/demo.cpp
-    hvg/gen.cpp
-    hvg/main.cpp
-    hvg/plan.cpp
-    hvg/query.cpp
-    hvg/robot.cpp
-    hvg/scen.cpp)
-add_executable(hvg_cli ${HVG_CLI_SOURCES})
-set_target_properties(hvg_cli PROPERTIES OUTPUT_NAME hvg)
-target_link_libraries(hvg_cli PRIVATE hvg::hvg hvg_render nlohmann_json::nlohmann_json CLI11::CLI11)
-# The bundled data: <prefix>/share/hvg beside an installed bin/hvg, else the source tree's data/.
-file(RELATIVE_PATH HVG_DATA_FROM_BIN "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_DATADIR}/hvg")
-target_compile_definitions(hvg_cli PRIVATE HVG_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-                                           HVG_DATA_FROM_BIN="${HVG_DATA_FROM_BIN}"
-                                           HVG_VERSION="${PROJECT_VERSION}")
-file(RELATIVE_PATH HVG_LIB_FROM_BIN "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
-set_target_properties(hvg_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${HVG_LIB_FROM_BIN}")
-hvg_warnings(hvg_cli)
 
 add_executable(floorplan_demo floorplan_demo.cpp)
 target_link_libraries(floorplan_demo PRIVATE hvg::hvg hvg_render)

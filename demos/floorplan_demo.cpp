@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/io/image.h"
 #include "hvg/post/greedy.h"
-#include "hvg/post/hvg.h"
 #include "hvg/post/string_pull.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"

@@ -21,7 +21,7 @@ if [ "${1:-}" = "--all" ]; then
   all=1
   shift
 fi
-tidy_scope='^(src|plugins|demos)/'
+tidy_scope='^(src|plugins|apps|demos)/'
 if [ "$#" -gt 0 ]; then
   files=("$@")
   tidy_scope='.'

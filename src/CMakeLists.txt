@@ -1,15 +1,15 @@
 # The engine: hvg::hvg. Depends on CGAL (with GMP and MPFR), Boost's headers, libpng and threads;
 # never on OMPL. One line a source: new files go in the list of their concern.
+set(HVG_GEOMETRY_SOURCES
+    geometry/length.cpp
+    geometry/point.cpp)
 set(HVG_DOMAIN_SOURCES
     domain/grid.cpp
     domain/inflate.cpp
     domain/lattice_moves.cpp
+    domain/line_of_sight.cpp
+    domain/path_validator.cpp
     domain/random_map.cpp)
-set(HVG_GEOMETRY_SOURCES
-    geometry/length.cpp
-    geometry/line_of_sight.cpp
-    geometry/path_validator.cpp
-    geometry/point.cpp)
 set(HVG_IO_SOURCES
     io/image.cpp
     io/movingai.cpp
@@ -21,21 +21,22 @@ set(HVG_SEARCH_SOURCES
     search/lattice.cpp
     search/planners.cpp
     search/theta_star.cpp)
+set(HVG_ENGINE_SOURCES
+    engine/hvg.cpp
+    engine/hvg_graph.cpp
+    engine/hvg_path.cpp
+    engine/hvg_scan.cpp
+    engine/hvg_shadow.cpp)
 set(HVG_POST_SOURCES
     post/greedy.cpp
-    post/hvg.cpp
-    post/hvg_graph.cpp
     post/hvg_plus.cpp
-    post/hvg_path.cpp
-    post/hvg_scan.cpp
-    post/hvg_shadow.cpp
     post/string_pull.cpp)
 set(HVG_UTIL_SOURCES
     util/thread_pool.cpp)
 
 add_library(hvg
             ${HVG_DOMAIN_SOURCES} ${HVG_GEOMETRY_SOURCES} ${HVG_IO_SOURCES} ${HVG_SEARCH_SOURCES}
-            ${HVG_POST_SOURCES} ${HVG_UTIL_SOURCES})
+            ${HVG_ENGINE_SOURCES} ${HVG_POST_SOURCES} ${HVG_UTIL_SOURCES})
 add_library(hvg::hvg ALIAS hvg)
 set_target_properties(hvg PROPERTIES EXPORT_NAME hvg VERSION ${PROJECT_VERSION}
                                      SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/io/movingai.h"
 #include "hvg_ompl/GridHVG.h"
 #include "hvg_ompl/GridMap.h"

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "hvg/domain/grid.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/geometry/point.h"
-#include "hvg/post/hvg.h"
 
 namespace hvg {
 

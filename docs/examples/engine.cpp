@@ -1,9 +1,9 @@
 // JPS + HVG with the engine alone (hvg::hvg): read a map, search, tauten, check.
 #include <iostream>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/io/movingai.h"
-#include "hvg/post/hvg.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/util/error.h"
 #include "hvg_ompl/GridSetup.h"
 #include "hvg_ompl/HVGPathSimplifier.h"

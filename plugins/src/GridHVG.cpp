@@ -16,8 +16,8 @@
 #include <functional>
 #include <utility>
 
-#include "hvg/geometry/line_of_sight.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/line_of_sight.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/post/hvg_plus.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "hvg/geometry/line_of_sight.h"
+#include "hvg/domain/line_of_sight.h"
 
 namespace ompl
 {

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "hvg/domain/path_validator.h"
 #include "hvg/geometry/length.h"
-#include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
 
 namespace ompl

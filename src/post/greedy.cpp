@@ -3,9 +3,9 @@
 #include <string>
 
 #include "hvg/domain/lattice_moves.h"
+#include "hvg/domain/line_of_sight.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/geometry/length.h"
-#include "hvg/geometry/line_of_sight.h"
-#include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
 
 namespace hvg {

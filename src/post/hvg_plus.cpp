@@ -9,9 +9,9 @@
 #include <optional>
 #include <string>
 
+#include "hvg/domain/line_of_sight.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/geometry/length.h"
-#include "hvg/geometry/line_of_sight.h"
-#include "hvg/geometry/path_validator.h"
 #include "hvg/search/anya.h"
 #include "hvg/util/error.h"
 

@@ -7,8 +7,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hvg/domain/path_validator.h"
 #include "hvg/geometry/length.h"
-#include "hvg/geometry/path_validator.h"
 #include "hvg/post/greedy.h"
 #include "hvg/util/error.h"
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hvg/domain/grid.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "support/bench_support.h"
 
 namespace {

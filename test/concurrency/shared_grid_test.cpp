@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "concurrency_fixture.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/search/planners.h"
 
 namespace hvg {

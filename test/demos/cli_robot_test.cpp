@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/io/movingai.h"
 #include "hvg/io/ros_map.h"
 #include "support/clearance.h"

@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hvg/domain/grid.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/geometry/point.h"
 #include "support/cli_run.h"
 #include "support/test_support.h"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hvg/domain/lattice_moves.h"
-#include "hvg/geometry/line_of_sight.h"
+#include "hvg/domain/line_of_sight.h"
 #include "support/test_support.h"
 
 namespace hvg {

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "exact.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/util/error.h"
 #include "path_gen.h"
 #include "support/test_support.h"

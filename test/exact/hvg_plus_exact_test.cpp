@@ -7,9 +7,9 @@
 #include <random>
 
 #include "exact.h"
+#include "hvg/domain/path_validator.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/geometry/length.h"
-#include "hvg/geometry/path_validator.h"
-#include "hvg/post/hvg.h"
 #include "hvg/post/hvg_plus.h"
 #include "hvg/search/anya.h"
 #include "hvg/util/error.h"

@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "hvg/domain/grid.h"
+#include "hvg/domain/path_validator.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/geometry/length.h"
-#include "hvg/geometry/path_validator.h"
 #include "hvg/geometry/point.h"
 #include "hvg/io/image.h"
 #include "hvg/io/movingai.h"
 #include "hvg/io/ros_map.h"
-#include "hvg/post/hvg.h"
 #include "hvg/util/error.h"
 
 namespace hvg {

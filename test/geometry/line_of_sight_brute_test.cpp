@@ -1,6 +1,6 @@
 // An independent brute-force reference of segment validity, written from the definition in
 // docs/geometry.md and compared with checkSegment. It shares no method with the segment walk of
-// src/geometry/line_of_sight.cpp: it cuts the segment at every crossing with a lattice line
+// src/domain/line_of_sight.cpp: it cuts the segment at every crossing with a lattice line
 // (exact rational parameters), so that each open piece lies in one open cell or one open cell
 // edge, and evaluates the rules at the crossings and at the midpoints of the pieces:
 //   (a) a midpoint in the open interior of a blocked cell;
@@ -29,7 +29,7 @@
 #include <sstream>
 #include <vector>
 
-#include "hvg/geometry/line_of_sight.h"
+#include "hvg/domain/line_of_sight.h"
 #include "support/test_support.h"
 
 namespace hvg {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hvg/geometry/line_of_sight.h"
+#include "hvg/domain/line_of_sight.h"
 
 namespace hvg {
 namespace {

@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 
 namespace hvg {
 namespace {

@@ -23,7 +23,7 @@ step() { echo; echo "== $*"; }
 
 step "cmake --install $BUILD --prefix $PREFIX"
 cmake --install "$BUILD" --prefix "$PREFIX" > "$WORK/install.log"
-for f in include/hvg/post/hvg.h include/hvg_ompl/HVGPathSimplifier.h bin/hvg \
+for f in include/hvg/engine/hvg.h include/hvg_ompl/HVGPathSimplifier.h bin/hvg \
          share/hvg/Berlin_0_256.map; do
   test -e "$PREFIX/$f" || { echo "not installed: $f"; exit 1; }
 done

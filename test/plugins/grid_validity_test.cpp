@@ -13,7 +13,7 @@
 #include <limits>
 #include <memory>
 
-#include "hvg/geometry/line_of_sight.h"
+#include "hvg/domain/line_of_sight.h"
 #include "hvg_ompl/GridMap.h"
 #include "hvg_ompl/GridMotionValidator.h"
 #include "hvg_ompl/GridSetup.h"

@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/io/movingai.h"
-#include "hvg/post/hvg.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"
 #include "hvg_ompl/GridMap.h"

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "hvg/domain/inflate.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/io/image.h"
 #include "hvg/io/movingai.h"
 #include "hvg/io/ros_map.h"

@@ -1,4 +1,4 @@
-#include "hvg/post/hvg.h"
+#include "hvg/engine/hvg.h"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "../../src/post/hvg_internal.h"
+#include "../../src/engine/hvg_internal.h"
 #include "hvg/domain/lattice_moves.h"
-#include "hvg/geometry/line_of_sight.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/line_of_sight.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/io/movingai.h"
 #include "hvg/search/astar.h"
 #include "hvg/util/error.h"

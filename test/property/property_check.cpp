@@ -6,8 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include "hvg/domain/path_validator.h"
 #include "hvg/geometry/length.h"
-#include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
 #include "path_gen.h"
 

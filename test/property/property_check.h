@@ -7,8 +7,8 @@
 
 #include "exact.h"
 #include "hvg/domain/grid.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/geometry/point.h"
-#include "hvg/post/hvg.h"
 #include "hvg/post/hvg_plus.h"
 #include "watchdog.h"
 

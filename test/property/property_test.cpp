@@ -13,7 +13,7 @@
 #include <string>
 
 #include "exact.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/io/movingai.h"
 #include "hvg/search/astar.h"
 #include "hvg/search/jps.h"

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "hvg/domain/lattice_moves.h"
-#include "hvg/geometry/line_of_sight.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/line_of_sight.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/util/error.h"
 #include "support/search_checks.h"
 #include "support/test_support.h"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "hvg/domain/lattice_moves.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"
 #include "support/test_support.h"

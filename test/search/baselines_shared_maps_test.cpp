@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/io/movingai.h"
 #include "hvg/post/greedy.h"
-#include "hvg/post/hvg.h"
 #include "hvg/post/string_pull.h"
 #include "hvg/search/anya.h"
 #include "hvg/search/astar.h"

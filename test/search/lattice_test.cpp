@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "hvg/domain/lattice_moves.h"
-#include "hvg/geometry/line_of_sight.h"
+#include "hvg/domain/line_of_sight.h"
 #include "hvg/search/lattice_search.h"
 #include "hvg/search/node_memory.h"
 #include "hvg/search/open_list.h"

@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/search/planners.h"
 #include "support/search_checks.h"
 #include "support/test_support.h"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/io/movingai.h"
 #include "hvg/search/astar.h"
 #include "hvg/search/jps.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/search/anya.h"
 #include "hvg/util/error.h"
 #include "support/search_checks.h"

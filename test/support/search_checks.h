@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "hvg/domain/grid.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 #include "hvg/search/grid_search.h"
 
 namespace hvg::test {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "hvg/post/hvg.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/post/hvg_plus.h"
 #include "hvg/search/grid_search.h"
 #include "hvg_ompl/GridMap.h"

@@ -13,11 +13,11 @@
 
 #include "hvg/domain/grid.h"
 #include "hvg/domain/inflate.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/geometry/point.h"
 #include "hvg/io/image.h"
 #include "hvg/io/ros_map.h"
-#include "hvg/post/hvg.h"
 #include "hvg/post/hvg_plus.h"
 
 namespace ompl

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "hvg/post/hvg.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/post/hvg_plus.h"
 #include "hvg_ompl/GridMap.h"
 

@@ -2,7 +2,7 @@
 // (transposing the grid for steep segments); each column it crosses is then one word-level range
 // test on the grid's bits, and every comparison of the line's height with an integer is an exact
 // orientation test (int64 for lattice endpoints, CGAL's filtered predicate for doubles).
-#include "hvg/geometry/line_of_sight.h"
+#include "hvg/domain/line_of_sight.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

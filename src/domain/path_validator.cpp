@@ -1,4 +1,4 @@
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 
 #include <algorithm>
 #include <cmath>

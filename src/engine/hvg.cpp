@@ -1,5 +1,5 @@
 // The HVG engine: crossings of the path with the lattice, scans, V_HVG, graph search, fallback.
-#include "hvg/post/hvg.h"
+#include "hvg/engine/hvg.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "hvg/domain/path_validator.h"
 #include "hvg/geometry/length.h"
-#include "hvg/geometry/path_validator.h"
 #include "hvg/util/error.h"
 #include "hvg/util/thread_pool.h"
 #include "hvg_internal.h"

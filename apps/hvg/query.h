@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
-#include "hvg/geometry/path_validator.h"
+#include "hvg/domain/path_validator.h"
 
 namespace hvg::cli {
 

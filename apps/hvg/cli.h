@@ -12,8 +12,8 @@
 #include <CLI/CLI.hpp>
 
 #include "hvg/domain/grid.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/geometry/point.h"
-#include "hvg/post/hvg.h"
 #include "hvg/post/hvg_plus.h"
 #include "hvg/search/grid_search.h"
 

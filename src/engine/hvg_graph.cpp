@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "hvg/domain/lattice_moves.h"
-#include "hvg/geometry/line_of_sight.h"
+#include "hvg/domain/line_of_sight.h"
 #include "hvg_internal.h"
 
 namespace hvg::detail {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "hvg/domain/lattice_moves.h"
-#include "hvg/post/hvg.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/util/error.h"
 #include "hvg/util/thread_pool.h"
 #include "hvg_internal.h"

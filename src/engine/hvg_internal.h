@@ -1,4 +1,4 @@
-// Internal pieces of the HVG engine shared by src/post/hvg*.cpp (not installed, not public API).
+// Internal pieces of the HVG engine shared by src/engine/hvg*.cpp (not installed, not public API).
 #pragma once
 
 #include <algorithm>
@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "hvg/domain/grid.h"
+#include "hvg/engine/hvg.h"
 #include "hvg/geometry/point.h"
-#include "hvg/post/hvg.h"
 #include "hvg/util/thread_pool.h"
 
 namespace hvg::detail {
