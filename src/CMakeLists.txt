@@ -30,6 +30,7 @@ set(HVG_ENGINE_SOURCES
 set(HVG_POST_SOURCES
     post/greedy.cpp
     post/hvg_plus.cpp
+    post/post_processor.cpp
     post/string_pull.cpp)
 set(HVG_UTIL_SOURCES
     util/thread_pool.cpp)

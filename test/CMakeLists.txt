@@ -39,7 +39,7 @@ foreach(t anya_test astar_test baselines_shared_maps_test jps_test lattice_test 
           search_shared_maps_test theta_star_test)
   hvg_add_test(${t} LABEL search SOURCES search/${t}.cpp)
 endforeach()
-foreach(t greedy_test hvg_test string_pull_test thread_pool_test)
+foreach(t greedy_test hvg_test post_processor_test string_pull_test thread_pool_test)
   hvg_add_test(${t} LABEL post SOURCES post/${t}.cpp)
 endforeach()
 hvg_add_test(stop_test LABEL util SOURCES util/stop_test.cpp)

@@ -3,24 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "hvg/util/error.h"
-
-#if __has_include("hvg/search/planners.h")
+#include "hvg/post/post_processor.h"
 #include "hvg/search/planners.h"
-#define HVG_CLI_HAVE_PLANNERS 1
-#endif
-#if __has_include("hvg/post/greedy.h")
-#include "hvg/post/greedy.h"
-#define HVG_CLI_HAVE_GREEDY 1
-#endif
-#if __has_include("hvg/post/string_pull.h")
-#include "hvg/post/string_pull.h"
-#define HVG_CLI_HAVE_STRING_PULL 1
-#endif
+#include "hvg/util/error.h"
 
 namespace hvg::cli {
 
@@ -37,11 +25,6 @@ bool parseInt(const std::string& text, int32_t* value) {
   const char* last = text.data() + e;
   auto [ptr, ec] = std::from_chars(first, last, *value);
   return ec == std::errc() && ptr == last;
-}
-
-double elapsedMicros(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - since)
-      .count();
 }
 
 }  // namespace
@@ -66,24 +49,9 @@ void checkQueryPoint(const Grid& grid, const Vertex& v, const std::string& optio
                      " touches no free cell (the cells around it are blocked or outside the map)");
 }
 
-std::vector<std::string> plannerNames() {
-#ifdef HVG_CLI_HAVE_PLANNERS
-  return searchNames();
-#else
-  return {};
-#endif
-}
+std::vector<std::string> plannerNames() { return searchNames(); }
 
-std::vector<std::string> postNames() {
-  std::vector<std::string> names{"none", "hvg", "hvgplus"};
-#ifdef HVG_CLI_HAVE_GREEDY
-  names.push_back("greedy");
-#endif
-#ifdef HVG_CLI_HAVE_STRING_PULL
-  names.push_back("stringpull");
-#endif
-  return names;
-}
+std::vector<std::string> postNames() { return postProcessorNames(); }
 
 void checkPlannerName(const std::string& name) {
   const std::vector<std::string> names = plannerNames();
@@ -99,10 +67,12 @@ void checkPostName(const std::string& name) {
 }
 
 void checkCombination(const std::string& planner, const std::string& post) {
-  const bool anyAngle = planner == "theta" || planner == "lazytheta" || planner == "anya";
-  if (post == "stringpull" && anyAngle)
-    throw UsageError("--post stringpull takes a grid path (unit and diagonal moves), and " +
-                     planner + " returns an any-angle path; use astar, wastar or jps with it");
+  if (!postProcessorNeedsGridPath(post) || !isAnyAngleSearch(planner)) return;
+  std::vector<std::string> gridSearches;
+  for (const std::string& name : searchNames())
+    if (!isAnyAngleSearch(name)) gridSearches.push_back(name);
+  throw UsageError("--post " + post + " takes a grid path (unit and diagonal moves), and " +
+                   planner + " returns an any-angle path; use " + join(gridSearches) + " with it");
 }
 
 void checkWeight(double w) {
@@ -129,57 +99,23 @@ void checkMethod(const MethodArgs& m) {
 
 std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight) {
   checkPlannerName(name);
-#ifdef HVG_CLI_HAVE_PLANNERS
   return makeSearch(name, grid, weight);
-#else
-  (void)grid;
-  (void)weight;
-  throw UsageError("this hvg was built without planners");
-#endif
 }
 
-PostProcessor::PostProcessor(std::string name, unsigned threads, bool recordGraph)
-    : name_(std::move(name)) {
-  checkPostName(name_);
-  if (name_ == "hvg") {
-    HvgOptions options;
-    options.threads = threads;
-    engine_ = std::make_unique<HvgEngine>(options);
-    if (recordGraph) {
-      options.recordGraph = true;
-      recorder_ = std::make_unique<HvgEngine>(options);
-    }
-  } else if (name_ == "hvgplus") {
-    HvgOptions options;
-    options.threads = threads;
-    plus_ = std::make_unique<HvgPlus>(options);
+PostStep::PostStep(const std::string& name, unsigned threads, bool recordGraph) {
+  checkPostName(name);
+  PostOptions options;
+  options.hvg.threads = threads;
+  timed = makePostProcessor(name, options);
+  if (recordGraph && name == "hvg") {  // the picture shows HVG's graph
+    options.hvg.recordGraph = true;
+    recorder = makePostProcessor(name, options);
   }
 }
 
-PostOutcome PostProcessor::run(const Grid& grid, const LatticePath& path) {
-  PostOutcome out;
-  if (name_ == "none") {
-    out.path = toPath(path);
-    return out;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  if (engine_ || plus_) {
-    HvgResult r = plus_ ? plus_->run(grid, path) : engine_->run(grid, path);
-    out.micros = elapsedMicros(t0);
-    out.isHvg = true;
-    out.path = std::move(r.path);
-    out.stats = r.stats;
-    if (recorder_) out.graph = recorder_->run(grid, path).graph;
-    return out;
-  }
-  const Path input = toPath(path);
-#ifdef HVG_CLI_HAVE_GREEDY
-  if (name_ == "greedy") out.path = greedySmooth(grid, input);
-#endif
-#ifdef HVG_CLI_HAVE_STRING_PULL
-  if (name_ == "stringpull") out.path = stringPull(grid, input);
-#endif
-  out.micros = elapsedMicros(t0);
+PostResult PostStep::run(const Grid& grid, const LatticePath& path) {
+  PostResult out = timed->run(grid, path);
+  if (recorder) out.graph = recorder->run(grid, path).graph;
   return out;
 }
 

@@ -14,7 +14,7 @@
 #include "hvg/domain/grid.h"
 #include "hvg/engine/hvg.h"
 #include "hvg/geometry/point.h"
-#include "hvg/post/hvg_plus.h"
+#include "hvg/post/post_processor.h"
 #include "hvg/search/grid_search.h"
 
 namespace hvg::cli {
@@ -38,13 +38,13 @@ void checkQueryPoint(const Grid& grid, const Vertex& v, const std::string& optio
 
 /// Planner names accepted by --planner (hvg::searchNames()).
 std::vector<std::string> plannerNames();
-/// Post-processor names accepted by --post: none, hvg, hvgplus, greedy, stringpull.
+/// Post-processor names accepted by --post (hvg::postProcessorNames()).
 std::vector<std::string> postNames();
 /// Throw UsageError listing the valid names if name is not one of them.
 void checkPlannerName(const std::string& name);
 void checkPostName(const std::string& name);
-/// Throws UsageError for a pair that cannot work: stringpull takes a grid path (unit and diagonal
-/// moves), which the any-angle planners (theta, lazytheta, anya) do not return.
+/// Throws UsageError for a pair that cannot work: a post-processor that takes grid paths only
+/// (stringpull) after an any-angle planner (theta, lazytheta, anya).
 void checkCombination(const std::string& planner, const std::string& post);
 /// Throws UsageError unless w is a finite weight >= 1 (--weight).
 void checkWeight(double w);
@@ -63,29 +63,18 @@ void checkMethod(const MethodArgs& m);
 /// The search named name (checked with checkPlannerName).
 std::unique_ptr<GridSearch> makePlanner(const std::string& name, const Grid& grid, double weight);
 
-/// The result of one post-processing call.
-struct PostOutcome {
-  Path path;
-  double micros = 0.0;
-  bool isHvg = false;
-  HvgStats stats;  ///< filled for hvg
-  HvgGraph graph;  ///< filled for hvg when the graph is recorded
-};
+/// The --post step, reusable across queries (the HVG engine keeps its thread pool). With
+/// recordGraph and --post hvg, HVG runs twice: timed without recording, then again recording the
+/// graph for the picture (the recording costs more than the algorithm; results are
+/// deterministic).
+struct PostStep {
+  /// makePostProcessor(name) with HVG on `threads` threads (checkPostName first).
+  PostStep(const std::string& name, unsigned threads, bool recordGraph);
+  /// The timed run, with the recorder's graph when there is one.
+  PostResult run(const Grid& grid, const LatticePath& path);
 
-/// One post-processor, reusable across queries (the HVG engine keeps its thread pool). With
-/// recordGraph, HVG runs twice: timed without recording, then again recording the graph (the
-/// recording costs more than the algorithm; results are deterministic).
-class PostProcessor {
- public:
-  PostProcessor(std::string name, unsigned threads, bool recordGraph);
-  const std::string& name() const { return name_; }
-  PostOutcome run(const Grid& grid, const LatticePath& path);
-
- private:
-  std::string name_;
-  std::unique_ptr<HvgEngine> engine_;    // timed, records nothing
-  std::unique_ptr<HvgEngine> recorder_;  // when the graph is wanted: a second, untimed run
-  std::unique_ptr<HvgPlus> plus_;        // hvgplus (its own HVG engine)
+  std::unique_ptr<PostProcessor> timed;     ///< records nothing
+  std::unique_ptr<PostProcessor> recorder;  ///< hvg with recordGraph, when the graph is wanted
 };
 
 /// The shortest decimal text that reads back as exactly x ("nan", "inf" for those).

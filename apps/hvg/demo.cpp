@@ -52,7 +52,7 @@ int runDemo(const DemoArgs& a) {
     throw Error(a.out + ": cannot create the output folder");
 
   std::unique_ptr<GridSearch> astar = makePlanner("astar", grid, 1.0);
-  PostProcessor hvg("hvg", a.threads, true);
+  PostStep hvg("hvg", a.threads, true);
   const QueryRun run = runQuery(grid, *astar, hvg, start, goal);
   const QueryNames names{a.map, "astar", "hvg"};
   const std::string mapName = std::filesystem::path(a.map).filename().string();
@@ -68,8 +68,8 @@ int runDemo(const DemoArgs& a) {
   // The same grid path through the other post-processors, for comparison.
   for (const std::string& other : postNames()) {
     if (other == "none" || other == "hvg") continue;
-    PostProcessor p(other, a.threads, false);
-    const PostOutcome o = p.run(grid, run.search.path);
+    PostStep p(other, a.threads, false);
+    const PostResult o = p.run(grid, run.search.path);
     const bool valid = validatePath(grid, o.path).valid();
     std::cout << "compare  " << other << ": length " << fixed(pathLength(o.path), 6) << ", "
               << o.path.size() << " vertices, " << micros(o.micros)

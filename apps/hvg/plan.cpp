@@ -36,7 +36,7 @@ int runPlan(const PlanArgs& a) {
   checkRobotQueryPoint(robot, goal, "--goal");
 
   std::unique_ptr<GridSearch> search = makePlanner(a.planner, grid, a.weight);
-  PostProcessor post(a.post, a.threads, !a.svg.empty() || !a.png.empty());
+  PostStep post(a.post, a.threads, !a.svg.empty() || !a.png.empty());
   const QueryRun run = runQuery(grid, *search, post, start, goal);
   const QueryNames names{
       a.map, a.planner == "wastar" ? "wastar(w=" + exact(a.weight) + ")" : a.planner, a.post};

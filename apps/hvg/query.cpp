@@ -37,7 +37,7 @@ nlohmann::ordered_json pathJson(const Path& path) {
 
 }  // namespace
 
-QueryRun runQuery(const Grid& grid, GridSearch& search, PostProcessor& post, const Vertex& start,
+QueryRun runQuery(const Grid& grid, GridSearch& search, PostStep& post, const Vertex& start,
                   const Vertex& goal) {
   QueryRun run;
   run.start = start;
@@ -70,7 +70,7 @@ std::string describeQuery(const Grid& grid, const QueryNames& names, const Query
   out << "post     " << names.post << ": length " << fixed(run.finalLength, 6)
       << change(s.length, run.finalLength) << ", " << run.finalPath.size() << " vertices, "
       << micros(run.post.micros) << "\n";
-  if (run.post.isHvg) out << "hvg      " << hvgLine(run.post.stats) << "\n";
+  if (run.post.hasHvgStats) out << "hvg      " << hvgLine(run.post.hvg) << "\n";
   out << "check    "
       << (run.check.valid() ? std::string("the final path is valid (validatePath)")
                             : "INVALID final path: " + run.check.message)
@@ -97,8 +97,8 @@ nlohmann::ordered_json queryJson(const Grid& grid, const QueryNames& names, cons
   if (!s.found) return j;
   nlohmann::ordered_json post = {
       {"length", run.finalLength}, {"vertices", run.finalPath.size()}, {"micros", run.post.micros}};
-  if (run.post.isHvg) {
-    const HvgStats& h = run.post.stats;
+  if (run.post.hasHvgStats) {
+    const HvgStats& h = run.post.hvg;
     post["hvg"] = {
         {"scan_micros", h.scanMicros},
         {"graph_micros", h.graphMicros},
@@ -149,13 +149,13 @@ void drawQuery(const Grid& grid, const QueryNames& names, const QueryRun& run,
           finalPathLayer(run.finalPath, names.post + ": " + fixed(run.finalLength, 3) +
                                             change(s.length, run.finalLength) + ", " +
                                             std::to_string(run.finalPath.size()) + " vertices"));
-    if (run.post.isHvg && !run.post.graph.vertices.empty()) d.graph = &run.post.graph;
+    if (run.post.hasHvgStats && !run.post.graph.vertices.empty()) d.graph = &run.post.graph;
     std::string timing = "search " + micros(run.searchMicros);
     if (names.post != "none") timing += ", " + names.post + " " + micros(run.post.micros);
-    if (run.post.isHvg)
-      timing += " (scans " + micros(run.post.stats.scanMicros) + ", graph " +
-                micros(run.post.stats.graphMicros) + ", search " +
-                micros(run.post.stats.searchMicros) + ")";
+    if (run.post.hasHvgStats)
+      timing += " (scans " + micros(run.post.hvg.scanMicros) + ", graph " +
+                micros(run.post.hvg.graphMicros) + ", search " + micros(run.post.hvg.searchMicros) +
+                ")";
     d.notes.push_back(timing);
     if (!run.check.valid()) d.notes.push_back("INVALID final path: " + run.check.message);
   }

@@ -17,14 +17,14 @@ struct QueryRun {
   Vertex goal;
   SearchResult search;
   double searchMicros = 0.0;
-  PostOutcome post;  ///< empty when the search found no path
-  Path finalPath;    ///< post.path, or the grid path for --post none
+  PostResult post;  ///< empty when the search found no path
+  Path finalPath;   ///< post.path, or the grid path for --post none
   double finalLength = 0.0;
   PathCheck check;  ///< validatePath on finalPath (when found)
 };
 
 /// Searches start -> goal and post-processes the path (start and goal already checked).
-QueryRun runQuery(const Grid& grid, GridSearch& search, PostProcessor& post, const Vertex& start,
+QueryRun runQuery(const Grid& grid, GridSearch& search, PostStep& post, const Vertex& start,
                   const Vertex& goal);
 
 /// Names shown in reports.

@@ -74,7 +74,7 @@ int runScen(const ScenArgs& a) {
   if (!a.paths.empty()) paths = openOutput(a.paths);
 
   std::unique_ptr<GridSearch> search = makePlanner(a.planner, grid, a.weight);
-  PostProcessor post(a.post, a.threads, false);
+  PostStep post(a.post, a.threads, false);
   Progress progress(total, isatty(STDERR_FILENO) != 0);
 
   size_t found = 0;
@@ -113,8 +113,8 @@ int runScen(const ScenArgs& a) {
       finalSum += run.finalLength;
       postMicros += run.post.micros;
       if (run.finalLength > run.search.length * (1 + 1e-12)) ++longer;
-      returnedInput += run.post.isHvg && run.post.stats.returnedInput;
-      rejected += run.post.isHvg && run.post.stats.outputRejected;
+      returnedInput += run.post.hasHvgStats && run.post.hvg.returnedInput;
+      rejected += run.post.hasHvgStats && run.post.hvg.outputRejected;
       if (!run.check.valid() && invalid++ == 0) {
         firstInvalid = i;
         firstInvalidReason = run.check.message;

@@ -10,6 +10,7 @@
 #include "hvg/search/anya.h"
 #include "hvg/search/astar.h"
 #include "hvg/util/error.h"
+#include "support/post_checks.h"
 #include "support/test_support.h"
 
 namespace hvg {
@@ -57,35 +58,18 @@ TEST(StringPull, RejectsAnyAngleInputAndBadPaths) {
 }
 
 TEST(StringPull, ValidNeverLongerAndNoFreeSpaceTurnsOnRandomGrids) {
-  std::mt19937_64 rng(7);
-  int instances = 0, notLongerThanGreedy = 0;
-  for (int map = 0; map < 120; ++map) {
-    const int w = 8 + static_cast<int>(rng() % 41);
-    const int h = 8 + static_cast<int>(rng() % 41);
-    const double density = 0.05 + 0.40 * static_cast<double>(rng() % 1000) / 999.0;
-    const Grid g = test::randomGrid(w, h, density, rng());
-    AStar astar(g);
-    Anya anya(g);
-    for (int q = 0; q < 10; ++q) {
-      const Vertex s = test::randomVertexTouchingFree(g, rng);
-      const Vertex t = test::randomVertexTouchingFree(g, rng);
-      const SearchResult grid = astar.search(s, t);
-      if (!grid.found) continue;
-      ++instances;
-      const Path in = toPath(grid.path);
-      const Path out = stringPull(g, in);
-      const PathCheck c = validatePath(g, out);
-      ASSERT_TRUE(c.valid()) << c.message << "\n" << g.toString();
-      EXPECT_EQ(out.front(), in.front());
-      EXPECT_EQ(out.back(), in.back());
-      ASSERT_LE(pathLength(out), pathLength(in) + 1e-12);
-      ASSERT_GE(pathLength(out), anya.search(s, t).length - 1e-9);
-      expectTurnsOnlyAtObstacleCorners(g, out);
-      if (pathLength(out) <= pathLength(greedySmooth(g, in)) + 1e-9) ++notLongerThanGreedy;
-    }
-  }
-  EXPECT_GT(instances, 600);
-  RecordProperty("instances", instances);
+  int notLongerThanGreedy = 0;
+  const int paths =
+      test::forRandomGridPaths(7, 120, 10, [&notLongerThanGreedy](const test::RandomGridPath& q) {
+        const Path out = stringPull(q.grid, q.gridPath);
+        test::expectValidPostPath(q.grid, q.gridPath, out, "stringPull");
+        ASSERT_GE(pathLength(out), q.optimum - 1e-9);
+        expectTurnsOnlyAtObstacleCorners(q.grid, out);
+        if (pathLength(out) <= pathLength(greedySmooth(q.grid, q.gridPath)) + 1e-9)
+          ++notLongerThanGreedy;
+      });
+  EXPECT_GT(paths, 600);
+  RecordProperty("instances", paths);
   RecordProperty("notLongerThanGreedy", notLongerThanGreedy);
 }
 

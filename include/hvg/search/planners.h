@@ -19,4 +19,9 @@ std::unique_ptr<GridSearch> makeSearch(const std::string& name, const Grid& grid
 /// The names makeSearch accepts, in a fixed order.
 std::vector<std::string> searchNames();
 
+/// Whether the search named name returns an any-angle path (Theta*, Lazy Theta*, ANYA: turning
+/// points joined by segments of any direction) rather than a grid path. Throws hvg::Error for an
+/// unknown name.
+bool isAnyAngleSearch(const std::string& name);
+
 }  // namespace hvg
