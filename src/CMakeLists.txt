@@ -32,12 +32,14 @@ set(HVG_POST_SOURCES
     post/hvg_plus.cpp
     post/post_processor.cpp
     post/string_pull.cpp)
+set(HVG_BATCH_SOURCES
+    batch/plan_many.cpp)
 set(HVG_UTIL_SOURCES
     util/thread_pool.cpp)
 
 add_library(hvg
             ${HVG_DOMAIN_SOURCES} ${HVG_GEOMETRY_SOURCES} ${HVG_IO_SOURCES} ${HVG_SEARCH_SOURCES}
-            ${HVG_ENGINE_SOURCES} ${HVG_POST_SOURCES} ${HVG_UTIL_SOURCES})
+            ${HVG_ENGINE_SOURCES} ${HVG_POST_SOURCES} ${HVG_BATCH_SOURCES} ${HVG_UTIL_SOURCES})
 add_library(hvg::hvg ALIAS hvg)
 set_target_properties(hvg PROPERTIES EXPORT_NAME hvg VERSION ${PROJECT_VERSION}
                                      SOVERSION ${PROJECT_VERSION_MAJOR})

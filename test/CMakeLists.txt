@@ -43,6 +43,7 @@ foreach(t greedy_test hvg_test post_processor_test string_pull_test thread_pool_
   hvg_add_test(${t} LABEL post SOURCES post/${t}.cpp)
 endforeach()
 hvg_add_test(stop_test LABEL util SOURCES util/stop_test.cpp)
+hvg_add_test(plan_many_test LABEL batch SOURCES batch/plan_many_test.cpp)
 foreach(t pool_lifetime_test shared_engine_test shared_grid_test)
   hvg_add_test(${t} LABEL concurrency SOURCES concurrency/${t}.cpp)
 endforeach()
@@ -62,6 +63,8 @@ endif()
 if(HVG_BUILD_DEMOS)
   # cli_test runs bin/hvg; render_test draws with hvg_render.
   hvg_add_test(cli_test LABEL demos SOURCES demos/cli_test.cpp LIBS hvg_render DEPENDS hvg_cli
+               DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
+  hvg_add_test(cli_jobs_test LABEL demos SOURCES demos/cli_jobs_test.cpp DEPENDS hvg_cli
                DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(cli_robot_test LABEL demos SOURCES demos/cli_robot_test.cpp LIBS CGAL::CGAL
                DEPENDS hvg_cli DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
