@@ -20,6 +20,8 @@ hvg_bench_add(search_bench search_bench.cpp benchmark::benchmark)
 hvg_bench_add(baselines_bench baselines_bench.cpp)
 hvg_bench_add(thread_pool_bench thread_pool_bench.cpp benchmark::benchmark)
 hvg_bench_add(paper_bench paper_bench.cpp)
+# planMany with 1, 2, 4, ... workers on a whole scenario (docs/benchmarks.md, "Batches").
+hvg_bench_add(batch_bench batch_bench.cpp)
 # The engine's named steps (src/engine/hvg_internal.h), one Google Benchmark each.
 hvg_bench_add(phase_bench phase_bench.cpp benchmark::benchmark)
 target_include_directories(phase_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/engine)

@@ -6,7 +6,7 @@
 #     --quick      a smoke run (under 10 minutes on 2 cores): one pair on the big maps, fewer queries
 #     --pairs N    far-apart pairs per generated map in experiments 1 and 2 (default: by size)
 #     --per-map N  scenario queries per map in experiments 3 and 4
-#     --only LIST  comma-separated subset of: size,density,cost,internals,memory,ompl
+#     --only LIST  comma-separated subset of: size,density,cost,internals,memory,ompl,batch
 # Environment: HVG_SHARED_MAPS (default ../shared/maps beside the checkout), HVG_BUILD_DIR
 # (default build/, which must be a Release build), HVG_BENCH_OUT (default bench/results/<date>).
 set -euo pipefail
@@ -15,7 +15,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 QUICK=0
 PAIRS=""
 PER_MAP=""
-ONLY="size,density,cost,internals,memory,ompl"
+ONLY="size,density,cost,internals,memory,ompl,batch"
 PLOTS=1
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -40,7 +40,7 @@ if [ -f "$BUILD/CMakeCache.txt" ] && ! grep -q '^CMAKE_BUILD_TYPE:STRING=Release
   echo "bench.sh: $BUILD is not a Release build; set HVG_BUILD_DIR to another folder" >&2
   exit 2
 fi
-HVG_BUILD_DIR="$BUILD" bash "$ROOT/scripts/build.sh" paper_bench simplify_bench hvg_cli
+HVG_BUILD_DIR="$BUILD" bash "$ROOT/scripts/build.sh" paper_bench simplify_bench batch_bench hvg_cli
 BIN="$BUILD/bin"
 
 MAPS="${HVG_SHARED_MAPS:-$ROOT/../shared/maps}"
@@ -181,6 +181,13 @@ if wants ompl; then
     | tee "$OUT/ompl.txt"
 fi
 
+# 7. Batches: planMany with 1, 2, 4, ... workers on Berlin_0_512's whole scenario.
+if wants batch; then
+  step "7 batch: Berlin_0_512, jobs 1 to $(nproc)"
+  "$BIN/batch_bench" --map "$MAPS/street/512/Berlin_0_512.map" --csv "$OUT/batch.csv" \
+    $( [ $QUICK = 1 ] && echo --reps 1 --limit 600 || echo --reps 3 ) | tee "$OUT/batch.txt"
+fi
+
 if [ $PLOTS = 1 ]; then
   step "plots into docs/images/bench/, summary $OUT/summary.md"
   PY=/usr/bin/python3  # Debian's, which has python3-matplotlib (not a pyenv or venv python)
@@ -188,5 +195,9 @@ if [ $PLOTS = 1 ]; then
   "$PY" "$ROOT/scripts/plot_bench.py" --results "$OUT" --images "$ROOT/docs/images/bench" \
     --summary "$OUT/summary.md"
   cp "$OUT/summary.md" "$ROOT/docs/images/bench/summary.md"
+  if [ -f "$OUT/batch.csv" ]; then
+    "$PY" "$ROOT/scripts/plot_batch.py" --csv "$OUT/batch.csv" \
+      --image "$ROOT/docs/images/bench/batch_scaling.png" --table "$ROOT/docs/images/bench/batch.md"
+  fi
 fi
 step "done in $(((SECONDS - T0) / 60)) min $(((SECONDS - T0) % 60)) s"

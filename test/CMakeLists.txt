@@ -84,6 +84,10 @@ add_test(NAME plot_bench_test
          COMMAND ${HVG_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_bench_test.py
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_bench_test)
 set_tests_properties(plot_bench_test PROPERTIES LABELS bench)
+add_test(NAME plot_batch_test
+         COMMAND ${HVG_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_batch_test.py
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_batch_test)
+set_tests_properties(plot_batch_test PROPERTIES LABELS bench)
 if(TARGET hvg_bench_support)
   hvg_add_test(homology_test LABEL bench SOURCES bench/homology_test.cpp LIBS hvg_bench_support)
 endif()

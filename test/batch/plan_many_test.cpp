@@ -121,10 +121,10 @@ TEST(PlanMany, AFailingQueryIsReportedAndTheOthersRun) {
     ASSERT_EQ(r.size(), 4u);
     EXPECT_TRUE(r[0].ok && r[0].search.found);
     EXPECT_FALSE(r[1].ok);
-    EXPECT_NE(r[1].error.find("2"), std::string::npos) << r[1].error;
+    EXPECT_NE(r[1].error.find('2'), std::string::npos) << r[1].error;
     EXPECT_FALSE(r[1].search.found);
     EXPECT_FALSE(r[2].ok);
-    EXPECT_NE(r[2].error.find("9"), std::string::npos) << r[2].error;
+    EXPECT_NE(r[2].error.find('9'), std::string::npos) << r[2].error;
     EXPECT_TRUE(r[3].ok && r[3].search.found);
     EXPECT_EQ(r[3].post.path.front(), (Point{4, 0}));
   }
