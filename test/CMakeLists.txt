@@ -88,6 +88,15 @@ add_test(NAME plot_batch_test
          COMMAND ${HVG_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_batch_test.py
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_batch_test)
 set_tests_properties(plot_batch_test PROPERTIES LABELS bench)
+# The Python module's pytest suite (python/tests, docs/python.md) on the build tree's package.
+if(TARGET hvg_python)
+  add_test(NAME python_tests
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_tests PROPERTIES
+    LABELS python TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HVG_SHARED_MAPS_DIR=${HVG_SHARED_MAPS_DIR};HVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};HVG_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+endif()
 if(TARGET hvg_bench_support)
   hvg_add_test(homology_test LABEL bench SOURCES bench/homology_test.cpp LIBS hvg_bench_support)
 endif()
