@@ -9,6 +9,8 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev libpng-dev libcairo2-dev nlohmann-json3-dev libcli11-dev
   libyaml-cpp-dev doxygen python3-matplotlib time
   clang-format-14 clang-tidy-14 clang-14 libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed python3-setuptools
+  python3-wheel python3-pip python3-venv
 )
 
 missing=()

@@ -15,7 +15,7 @@ ASAN_BUILD="${HVG_ASAN_BUILD_DIR:-$ROOT/build-asan}"
 JOBS="$(nproc)"
 LOGS="$BUILD/test-logs"
 # Too slow under ASan for CI (docs/testing.md has their times); the Release suite runs them.
-SANITIZER_SKIP='SharedMaps|^outside_projects$|^doc$'
+SANITIZER_SKIP='SharedMaps|^outside_projects$|^python_install$|^doc$'
 
 bash "$ROOT/scripts/install-deps.sh"
 start=$SECONDS
@@ -27,6 +27,9 @@ mkdir -p "$LOGS"
 stamp "Release build done"
 (cd "$BUILD" && ctest --output-on-failure --parallel "$JOBS" --timeout 900) 2>&1 |
   tee "$LOGS/release.log" || failed+=("Release suite")
+# The pytest suite ran as the ctest python_tests: its closing line, for the summary.
+grep -E '^[0-9]+ (passed|failed).* in [0-9.]+s' "$BUILD/Testing/Temporary/LastTest.log" |
+  tail -1 >"$LOGS/python.log" || true
 stamp "Release suite done"
 if [ "${HVG_TEST_QUICK:-0}" = 1 ]; then
   [ "${#failed[@]}" -eq 0 ] || exit 1
@@ -73,6 +76,7 @@ echo "hvg test summary:"
 summary "Release     " "$LOGS/release.log"
 summary "ASan+UBSan  " "$LOGS/asan.log"
 summary "TSan        " "$LOGS/tsan.log"
+echo "  Python (pytest, in the Release suite): $(cat "$LOGS/python.log" 2>/dev/null || true)"
 echo "  static checks: $(tail -1 "$LOGS/check.log")"
 if [ "${#failed[@]}" -ne 0 ]; then
   printf 'hvg test: FAILED: %s\n' "${failed[@]}"

@@ -25,6 +25,9 @@ from ._hvg import (
 )
 from . import _hvg
 
+for _name in ("ArrayError", "Error", "Frame", "Grid", "ParseError"):
+    getattr(_hvg, _name).__module__ = "hvg"  # shown as hvg.Error, not hvg._hvg.Error
+
 __all__ = [
     "ArrayError", "Error", "Frame", "Grid", "ParseError", "HvgStats", "HvgPlusStats",
     "PathCheck", "PlanBatch", "PlanResult", "PostProcessor", "PostResult", "Search",

@@ -20,21 +20,23 @@ void registerErrors(py::module_& m) {
       "A file that could not be read or parsed; .file and .line (0: the whole "
       "file) say where.";
   arrayError.doc() = "A numpy argument of the wrong shape, type or values.";
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const hvg::ParseError& e) {
-      py::object type = py::reinterpret_borrow<py::object>(parseError.ptr());
-      py::object instance = type(e.what());
-      instance.attr("file") = e.file();
-      instance.attr("line") = e.line();
-      PyErr_SetObject(parseError.ptr(), instance.ptr());
-    } catch (const hvg::python::ArrayError& e) {
-      arrayError(e.what());
-    } catch (const hvg::Error& e) {
-      error(e.what());
-    }
-  });
+  // By value: pybind11's translator type is void (*)(std::exception_ptr).
+  py::register_exception_translator(
+      [](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
+        try {
+          if (p) std::rethrow_exception(p);
+        } catch (const hvg::ParseError& e) {
+          py::object type = py::reinterpret_borrow<py::object>(parseError.ptr());
+          py::object instance = type(e.what());
+          instance.attr("file") = e.file();
+          instance.attr("line") = e.line();
+          PyErr_SetObject(parseError.ptr(), instance.ptr());
+        } catch (const hvg::python::ArrayError& e) {
+          arrayError(e.what());
+        } catch (const hvg::Error& e) {
+          error(e.what());
+        }
+      });
 }
 
 }  // namespace

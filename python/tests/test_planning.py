@@ -292,3 +292,19 @@ def test_the_same_lengths_as_the_command_line(shared_maps, tmp_path):
         assert float(row["final_length"]) == b.length[i], i
         assert float(row["grid_length"]) == b.grid_length[i], i
         assert int(row["vertices"]) == len(b.paths[i]), i
+
+
+def test_ctrl_c_stops_a_batch(berlin):
+    import signal
+    import time
+
+    starts = np.tile(np.array([START]), (20000, 1))
+    goals = np.tile(np.array([GOAL]), (20000, 1))
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        hvg.plan_many(berlin, starts, goals, "astar", "hvg", jobs=2)
+    timer.join()
+    # 20,000 A* queries across the map take minutes; the batch stops soon after the signal.
+    assert time.monotonic() - t0 < 20

@@ -15,6 +15,11 @@ if(HVG_BUILD_OMPL)
   add_test(NAME example_ompl_rrtconnect COMMAND example_ompl_rrtconnect
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(example_ompl_rrtconnect PROPERTIES LABELS docs)
+  add_executable(example_ompl_batch ${PROJECT_SOURCE_DIR}/docs/examples/ompl_batch.cpp)
+  target_link_libraries(example_ompl_batch PRIVATE hvg::ompl)
+  hvg_warnings(example_ompl_batch)
+  add_test(NAME example_ompl_batch COMMAND example_ompl_batch WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(example_ompl_batch PROPERTIES LABELS docs)
   add_executable(example_robot_maps ${PROJECT_SOURCE_DIR}/docs/examples/robot_maps.cpp)
   target_link_libraries(example_robot_maps PRIVATE hvg::ompl)
   hvg_warnings(example_robot_maps)
@@ -31,6 +36,17 @@ if(HVG_INSTALL AND HVG_BUILD_OMPL AND HVG_BUILD_DEMOS)
   set_tests_properties(outside_projects PROPERTIES
     LABELS install TIMEOUT 900
     ENVIRONMENT "HVG_GENERATOR=${CMAKE_GENERATOR};CC=${CMAKE_C_COMPILER};CXX=${CMAKE_CXX_COMPILER};HVG_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+endif()
+
+# The Python package installed both ways of docs/python.md (cmake --install, pip), used from
+# outside the source tree.
+if(TARGET hvg_python)
+  add_test(NAME python_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_install.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python_install
+                   ${Python_EXECUTABLE})
+  set_tests_properties(python_install PROPERTIES
+    LABELS install TIMEOUT 900 ENVIRONMENT "HVG_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
 endif()
 
 # The API reference builds without a warning (every public member documented).
