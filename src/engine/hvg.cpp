@@ -78,10 +78,18 @@ HvgEngine::HvgEngine(HvgOptions options)
 HvgEngine::~HvgEngine() = default;
 
 HvgResult HvgEngine::run(const Grid& grid, const LatticePath& path) {
-  return run(grid, toPath(path));
+  return run(grid, toPath(path), StopCondition{});
 }
 
 HvgResult HvgEngine::run(const Grid& grid, const Path& path) {
+  return run(grid, path, StopCondition{});
+}
+
+HvgResult HvgEngine::run(const Grid& grid, const LatticePath& path, const StopCondition& stop) {
+  return run(grid, toPath(path), stop);
+}
+
+HvgResult HvgEngine::run(const Grid& grid, const Path& path, const StopCondition& stop) {
   const auto tStart = Clock::now();
   HvgResult r;
   r.stats.inputPoints = path.size();
@@ -109,7 +117,16 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path) {
   const std::vector<Vertex> corners = detail::pathCorners(grid, crossings);
   const std::vector<detail::ScanOrigin> origins = detail::scanOrigins(crossings);
   // Scans, two per origin, and the corner families V_h, V_v they stop at.
-  const std::vector<ScanStop> stops = detail::runScans(grid, origins, pool, threshold);
+  const std::vector<ScanStop> stops = detail::runScans(grid, origins, pool, threshold, stop);
+  if (stop.stopped()) {
+    r.path = path;
+    r.length = r.inputLength;
+    r.stats.returnedInput = true;
+    r.stats.stopped = true;
+    r.stats.graphLength = std::numeric_limits<double>::infinity();
+    r.stats.totalMicros = micros(tStart, Clock::now());
+    return r;
+  }
   const detail::CornerFamilies families = detail::cornerFamilies(grid, origins, stops, corners);
   // Graph vertices V_HVG = {s, g} + corners of the path + (V_h n V_v).
   const std::vector<detail::GraphVertex> vertices =
@@ -125,7 +142,8 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path) {
   // Graph search: shortest path on the visibility graph, only up to the input's length.
   const double bound = r.inputLength * (1.0 + 1e-9) + 1e-9;
   const detail::GraphSearch found =
-      detail::searchGraph(grid, vertices, bound, pool, threshold, options_.shadowThreshold);
+      detail::searchGraph(grid, vertices, bound, pool, threshold, options_.shadowThreshold, stop);
+  r.stats.stopped = found.stopped;
   r.stats.edgesTested = found.edgesTested;
   r.stats.edgesKept = found.edgesKept;
   r.stats.edgesShadowed = found.shadowed;

@@ -295,7 +295,8 @@ std::vector<GraphVertex> graphVertices(const Grid& grid, const Point& s, const P
 }
 
 GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
-                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold) {
+                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold,
+                        const StopCondition& stop) {
   GraphSearch out;
   const size_t n = vertices.size();
   if (n < 2) return out;
@@ -375,6 +376,10 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   double graphMicros = 0.0;
   const auto searchStart = Clock::now();
   while (!open.empty()) {
+    if (stop.poll(4)) {
+      out.stopped = true;
+      break;
+    }
     const HeapEntry top = open.top();
     open.pop();
     if (closed[top.state] || top.g != gval[top.state]) continue;
@@ -537,7 +542,8 @@ GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertic
   out.graphMicros = graphMicros;
   out.searchMicros = std::max(0.0, micros(searchStart, Clock::now()) - graphMicros);
 
-  if (!closed[goalState]) return out;
+  // Stopped early, a path to g already relaxed is kept: each of its edges was tested.
+  if (!closed[goalState] && !(out.stopped && gval[goalState] < inf)) return out;
   out.found = true;
   for (uint32_t s = goalState; s != std::numeric_limits<uint32_t>::max(); s = parent[s]) {
     out.vertexPath.push_back(stateVertex[s]);

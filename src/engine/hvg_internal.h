@@ -9,6 +9,7 @@
 #include "hvg/domain/grid.h"
 #include "hvg/engine/hvg.h"
 #include "hvg/geometry/point.h"
+#include "hvg/util/stop.h"
 #include "hvg/util/thread_pool.h"
 
 namespace hvg::detail {
@@ -76,9 +77,12 @@ struct ScanOrigin {
 /// horizontal crossings followed by the vertical ones (the only slot <-> crossing mapping).
 std::vector<ScanOrigin> scanOrigins(const PathCrossings& crossings);
 
-/// Every scan, each into its own slot, spread over the pool when there are many.
+/// Every scan, each into its own slot, spread over the pool when there are many. Checks stop
+/// between batches of scans: once it fired, the stops are incomplete (the caller checks
+/// stop.stopped()).
 std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& origins,
-                               ThreadPool* pool, size_t parallelThreshold);
+                               ThreadPool* pool, size_t parallelThreshold,
+                               const StopCondition& stop = {});
 
 /// V_h and V_v: the corners where the horizontal (vertical) scans stopped, plus the convex
 /// corners of the path itself (a scan walks past a corner at its origin), sorted, no repeats.
@@ -148,14 +152,17 @@ struct GraphSearch {
   size_t shadowed = 0;    ///< candidates rejected by the shadows, without a line-of-sight test
   size_t candidates = 0;  ///< candidate vertices the expansions looked at
   size_t expanded = 0;
+  bool stopped = false;       ///< the stop condition fired (found: a path to g, not the best)
   double graphMicros = 0.0;   ///< candidate filtering and line-of-sight tests
   double searchMicros = 0.0;  ///< the rest of A*
 };
 
 /// A* from vertex 0 to vertex 1 over the visibility graph of `vertices`, whose edges are found
-/// when a state is expanded; only paths no longer than `bound` are searched for.
+/// when a state is expanded; only paths no longer than `bound` are searched for. When stop fires
+/// between two expansions, the path to g found so far (if any) is returned, with stopped set.
 GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
-                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold);
+                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold,
+                        const StopCondition& stop = {});
 
 /// Every visibility edge (i < j) allowed by the tangent and pinch rules, in (i, j) order.
 std::vector<std::pair<size_t, size_t>> allEdges(const Grid& grid,

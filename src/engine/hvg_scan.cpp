@@ -162,17 +162,27 @@ std::vector<ScanOrigin> scanOrigins(const PathCrossings& crossings) {
 }
 
 std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& origins,
-                               ThreadPool* pool, size_t parallelThreshold) {
+                               ThreadPool* pool, size_t parallelThreshold,
+                               const StopCondition& stop) {
   const size_t n = origins.size();
   std::vector<ScanStop> stops(n);
   auto scan = [&](size_t lo, size_t hi) {
     for (size_t t = lo; t < hi; ++t)
       scanInto(grid, origins[t].from, origins[t].dir, origins[t].stopAtFrom, stops[t]);
   };
-  if (pool && pool->size() > 1 && n >= 2 * parallelThreshold)
-    pool->parallelFor(0, n, (n + size_t{4} * pool->size() - 1) / (size_t{4} * pool->size()), scan);
-  else
-    scan(0, n);
+  // Scans between two checks of the stop condition (one batch when it can never fire).
+  constexpr size_t kStopBatch = 16384;
+  const size_t batch = stop.never() ? std::max<size_t>(n, 1) : kStopBatch;
+  for (size_t lo = 0; lo < n; lo += batch) {
+    if (stop()) break;
+    const size_t hi = std::min(n, lo + batch);
+    const size_t m = hi - lo;
+    if (pool && pool->size() > 1 && m >= 2 * parallelThreshold)
+      pool->parallelFor(lo, hi, (m + size_t{4} * pool->size() - 1) / (size_t{4} * pool->size()),
+                        scan);
+    else
+      scan(lo, hi);
+  }
   return stops;
 }
 

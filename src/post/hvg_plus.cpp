@@ -130,16 +130,25 @@ void HvgPlus::markCorridor(const Grid& grid, const Path& hvgPath, int radius) {
 }
 
 HvgResult HvgPlus::run(const Grid& grid, const Path& path) {
+  return run(grid, path, StopCondition{});
+}
+
+HvgResult HvgPlus::run(const Grid& grid, const LatticePath& path, const StopCondition& stop) {
+  return run(grid, toPath(path), stop);
+}
+
+HvgResult HvgPlus::run(const Grid& grid, const Path& path, const StopCondition& stop) {
   const auto tStart = Clock::now();
   stats_ = HvgPlusStats{};
   stats_.corridorLength = std::numeric_limits<double>::infinity();
-  HvgResult r = engine_.run(grid, path);
+  HvgResult r = engine_.run(grid, path, stop);
   stats_.hvgLength = r.length;
   const auto tCorridor = Clock::now();
 
   // ANYA runs between lattice vertices: the ends themselves, or corners the ends see.
   // A single segment is the straight line: nothing is shorter.
-  if (r.path.size() <= 2) {
+  if (r.path.size() <= 2 || stop()) {
+    r.stats.stopped = r.stats.stopped || stop.stopped();
     r.stats.totalMicros = micros(tStart, Clock::now());
     return r;
   }
@@ -186,8 +195,9 @@ HvgResult HvgPlus::run(const Grid& grid, const Path& path) {
   }
   if (radius == 0)
     stats_.corridorCells = static_cast<size_t>(grid.width()) * static_cast<size_t>(grid.height());
-  const SearchResult found = bound.search->search(*from, *to);
+  const SearchResult found = bound.search->search(*from, *to, stop);
   stats_.corridorExpanded = found.expanded;
+  r.stats.stopped = r.stats.stopped || found.stopped;
   if (found.found) {
     // s, then ANYA's path, then g; re-tautened by HVG when an end was joined through a corner
     // (the joins need not be taut; HVG keeps the class and never lengthens the path).
@@ -201,7 +211,7 @@ HvgResult HvgPlus::run(const Grid& grid, const Path& path) {
     // always is: docs/algorithm.md); checked all the same, and again after a re-tautening.
     if (validatePath(grid, candidate).valid()) {
       const bool joined = !isLattice(s) || !isLattice(g);
-      if (joined) candidate = engine_.run(grid, candidate).path;
+      if (joined) candidate = engine_.run(grid, candidate, stop).path;
       stats_.corridorLength = pathLength(candidate);
       // Strictly shorter for certain (exact on lattice paths).
       if (isNotLonger(candidate, r.path) && !isNotLonger(r.path, candidate) &&

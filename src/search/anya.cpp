@@ -317,7 +317,7 @@ void Anya::expandCone(uint32_t m) {
   }
 }
 
-SearchResult Anya::search(const Vertex& start, const Vertex& goal) {
+SearchResult Anya::search(const Vertex& start, const Vertex& goal, const StopCondition& stop) {
   search_detail::checkEndpoint(grid_, start, "start", name());
   search_detail::checkEndpoint(grid_, goal, "goal", name());
   SearchResult result;
@@ -350,6 +350,10 @@ SearchResult Anya::search(const Vertex& start, const Vertex& goal) {
   const uint32_t w = static_cast<uint32_t>(grid_.width() + 1);
   int32_t goalNode = -1;
   while (!open_.empty()) {
+    if (stop.poll(64)) {
+      result.stopped = true;
+      break;
+    }
     const RealEntry e = open_.pop();
     const Node& n = nodes_[e.node];
     if (n.goal) {

@@ -16,14 +16,14 @@ AStar::AStar(const Grid& grid, double weight) : grid_(grid), weight_(weight), ta
   nodes_.resize(tables_.nodeCount());
 }
 
-SearchResult AStar::search(const Vertex& start, const Vertex& goal) {
+SearchResult AStar::search(const Vertex& start, const Vertex& goal, const StopCondition& stop) {
   SearchResult result;
   if (beginLatticeQuery(grid_, tables_, nodes_, start, goal, name(), result)) return result;
   LatticeExpansion expansion(tables_);
   const uint32_t goalNode =
-      weight_ == 1.0 ? runOctileSearch(expansion, tables_, nodes_, open_, start, goal, result)
+      weight_ == 1.0 ? runOctileSearch(expansion, tables_, nodes_, open_, start, goal, result, stop)
                      : runLatticeSearch(expansion, tables_, nodes_, weightedOpen_, start, goal,
-                                        weight_, result);
+                                        weight_, result, stop);
   if (goalNode == kUnreachable) return result;
 
   result.found = true;

@@ -207,11 +207,13 @@ JumpPointSearch::JumpPointSearch(const Grid& grid) : grid_(grid), tables_(grid) 
   nodes_.resize(tables_.nodeCount());
 }
 
-SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal) {
+SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal,
+                                     const StopCondition& stop) {
   SearchResult result;
   if (beginLatticeQuery(grid_, tables_, nodes_, start, goal, name(), result)) return result;
   JpsExpansion expansion(grid_, tables_, nodes_, goal);
-  const uint32_t goalNode = runOctileSearch(expansion, tables_, nodes_, open_, start, goal, result);
+  const uint32_t goalNode =
+      runOctileSearch(expansion, tables_, nodes_, open_, start, goal, result, stop);
   if (goalNode == kUnreachable) return result;
 
   // Jump points, goal to start, then every vertex between them.

@@ -51,7 +51,8 @@ bool AnyAngleLatticeSearch::mayLeave(uint32_t s, int dx, int dy) const {
   return pinchWedge(m, dx, dy) == tables_.wedgeOf(s);
 }
 
-SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& goal) {
+SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& goal,
+                                           const StopCondition& stop) {
   SearchResult result;
   if (beginLatticeQuery(grid_, tables_, states_, start, goal, name(), result)) return result;
   states_.nextQuery();
@@ -70,6 +71,10 @@ SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& go
   uint32_t reached = 0;
   bool found = false;
   while (!open_.empty()) {
+    if (stop.poll(64)) {
+      result.stopped = true;
+      return result;
+    }
     const RealEntry e = open_.pop(states_);
     State& cur = states_[e.node];
     const uint32_t vi = tables_.vertexOf(e.node);

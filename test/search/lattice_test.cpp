@@ -218,12 +218,14 @@ TEST(OctileSearch, RerunsExactlyWhenCountsReachTheLimit) {
     if (a == b || g.vertexMask(a.x, a.y) == 15 || g.vertexMask(b.x, b.y) == 15) continue;
     SearchResult probe;
     overflowed += search_detail::runLatticeSearch(expansion, tables, nodes, tiny.bounded, a, b, 1.0,
-                                                  probe) == search_detail::kCountsTooLarge;
+                                                  probe, {}) == search_detail::kCountsTooLarge;
     SearchResult r1, r2;
-    const uint32_t n1 = search_detail::runOctileSearch(expansion, tables, nodes, tiny, a, b, r1);
+    const uint32_t n1 =
+        search_detail::runOctileSearch(expansion, tables, nodes, tiny, a, b, r1, {});
     const search_detail::LatticeNode g1 =
         n1 < tables.nodeCount() ? nodes[n1] : search_detail::LatticeNode{};
-    const uint32_t n2 = search_detail::runOctileSearch(expansion, tables, nodes, normal, a, b, r2);
+    const uint32_t n2 =
+        search_detail::runOctileSearch(expansion, tables, nodes, normal, a, b, r2, {});
     ASSERT_EQ(n1, n2);
     ASSERT_EQ(r1.expanded, r2.expanded);
     ASSERT_EQ(r1.generated, r2.generated);

@@ -9,6 +9,7 @@
 
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
+#include "hvg/util/stop.h"
 
 namespace hvg {
 
@@ -60,6 +61,9 @@ struct HvgStats {
   double graphLength = 0.0;
   /// The graph's path failed validatePath (a bug, never expected): the input was returned.
   bool outputRejected = false;
+  /// The stop condition fired before the graph search finished: the result is the best path
+  /// to g the search had found (if valid and no longer than the input), else the input.
+  bool stopped = false;
 };
 
 /// What the algorithm did, for pictures (filled when HvgOptions::recordGraph is set).
@@ -101,6 +105,12 @@ class HvgEngine {
   HvgResult run(const Grid& grid, const Path& path);
   /// As run(grid, Path), for a path of lattice vertices.
   HvgResult run(const Grid& grid, const LatticePath& path);
+  /// As run(grid, path), but returns soon after \p stop fires (checked between scans and
+  /// between graph expansions), with HvgStats::stopped: then the result is the best valid path
+  /// found so far, never longer than the input (the input itself if none).
+  HvgResult run(const Grid& grid, const Path& path, const StopCondition& stop);
+  /// As run(grid, Path, StopCondition), for a path of lattice vertices.
+  HvgResult run(const Grid& grid, const LatticePath& path, const StopCondition& stop);
 
  private:
   HvgOptions options_;

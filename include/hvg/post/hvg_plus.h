@@ -68,6 +68,12 @@ class HvgPlus {
   HvgResult run(const Grid& grid, const Path& path);
   /// As run(grid, Path), for a path of lattice vertices.
   HvgResult run(const Grid& grid, const LatticePath& path);
+  /// As run(grid, path), but returns soon after \p stop fires: HVG's result as
+  /// HvgEngine::run(grid, path, stop) gives it, without the search if it fired before; if it
+  /// fires during the search, HVG's result (HvgStats::stopped set either way).
+  HvgResult run(const Grid& grid, const Path& path, const StopCondition& stop);
+  /// As run(grid, Path, StopCondition), for a path of lattice vertices.
+  HvgResult run(const Grid& grid, const LatticePath& path, const StopCondition& stop);
 
   /// What the last run did beyond HVG.
   const HvgPlusStats& lastStats() const { return stats_; }

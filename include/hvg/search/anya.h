@@ -23,7 +23,8 @@ class Anya : public GridSearch {
   /// Throws hvg::Error if the grid is too large to index (more than 2^31 vertices).
   explicit Anya(const Grid& grid);
 
-  SearchResult search(const Vertex& start, const Vertex& goal) override;
+  using GridSearch::search;
+  SearchResult search(const Vertex& start, const Vertex& goal, const StopCondition& stop) override;
   const char* name() const override { return "anya"; }
 
   /// An exact rational n / d with d > 0: the x offset from the root per row of travel.

@@ -27,7 +27,8 @@ class AStar : public GridSearch {
   /// Throws hvg::Error if weight < 1 (or not finite) or the grid is too large to index.
   explicit AStar(const Grid& grid, double weight = 1.0);
 
-  SearchResult search(const Vertex& start, const Vertex& goal) override;
+  using GridSearch::search;
+  SearchResult search(const Vertex& start, const Vertex& goal, const StopCondition& stop) override;
   const char* name() const override { return weight_ == 1.0 ? "astar" : "wastar"; }
   /// The heuristic's weight (1 for A*).
   double weight() const { return weight_; }

@@ -6,6 +6,7 @@
 
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
+#include "hvg/util/stop.h"
 
 namespace hvg {
 
@@ -21,6 +22,8 @@ struct SearchResult {
   size_t generated = 0;            ///< nodes pushed on the open list
   size_t lineOfSightTests = 0;     ///< Theta* and Lazy Theta*: segments tested
   size_t lineOfSightFailures = 0;  ///< of which blocked
+  /// The stop condition fired before the search finished: found is false and path empty.
+  bool stopped = false;
 };
 
 /// A search between two lattice vertices of a grid (the grid must outlive it); see
@@ -29,7 +32,12 @@ class GridSearch {
  public:
   virtual ~GridSearch() = default;
   /// Throws hvg::Error if start or goal is outside the map or touches no free cell.
-  virtual SearchResult search(const Vertex& start, const Vertex& goal) = 0;
+  SearchResult search(const Vertex& start, const Vertex& goal) {
+    return search(start, goal, StopCondition{});
+  }
+  /// As search(start, goal), giving up (SearchResult::stopped) soon after \p stop fires.
+  virtual SearchResult search(const Vertex& start, const Vertex& goal,
+                              const StopCondition& stop) = 0;
   /// The name used on the command line (astar, wastar, jps, theta, lazytheta, anya).
   virtual const char* name() const = 0;
 };

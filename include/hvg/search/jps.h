@@ -38,7 +38,8 @@ class JumpPointSearch : public GridSearch {
   /// Throws hvg::Error if the grid is too large to index.
   explicit JumpPointSearch(const Grid& grid);
 
-  SearchResult search(const Vertex& start, const Vertex& goal) override;
+  using GridSearch::search;
+  SearchResult search(const Vertex& start, const Vertex& goal, const StopCondition& stop) override;
   const char* name() const override { return "jps"; }
 
  private:

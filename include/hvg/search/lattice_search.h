@@ -61,12 +61,13 @@ bool beginLatticeQuery(const Grid& grid, LatticeTables& tables, Nodes& nodes, co
 /// and calls relax(node, gs, gd, tag, x, y, parent) for each successor (x, y) of node: the
 /// successor is opened (or improved) if it is not closed and strictly shorter than before.
 /// Returns the goal's node, kUnreachable, or kCountsTooLarge if a cost reached
-/// Entry::kCountLimit (the caller then reruns with an entry type without that limit).
+/// Entry::kCountLimit (the caller then reruns with an entry type without that limit). When
+/// \p stop fires it returns kUnreachable with result.stopped set.
 template <class Entry, class Expansion, class Payload>
 uint32_t runLatticeSearch(Expansion& expansion, const LatticeTables& tables,
                           StampedNodes<Payload>& nodes, IndexedOpenList<Entry>& open,
                           const Vertex& start, const Vertex& goal, double weight,
-                          SearchResult& result) {
+                          SearchResult& result, const StopCondition& stop) {
   nodes.nextQuery();
   open.clear();
   const uint32_t row = static_cast<uint32_t>(tables.width + 1);
@@ -94,6 +95,10 @@ uint32_t runLatticeSearch(Expansion& expansion, const LatticeTables& tables,
   expansion.start(tables.index(start.x, start.y), relax);
   while (!open.empty()) {
     if (tooLarge) return kCountsTooLarge;
+    if (stop.poll(256)) {
+      result.stopped = true;
+      return kUnreachable;
+    }
     const Entry top = open.pop(nodes);
     nodes.setClosed(top.node);
     ++result.expanded;
@@ -121,13 +126,14 @@ struct OctileOpenLists {
 template <class Expansion, class Payload, class Bounded>
 uint32_t runOctileSearch(Expansion& expansion, const LatticeTables& tables,
                          StampedNodes<Payload>& nodes, OctileOpenLists<Bounded>& open,
-                         const Vertex& start, const Vertex& goal, SearchResult& result) {
+                         const Vertex& start, const Vertex& goal, SearchResult& result,
+                         const StopCondition& stop) {
   const uint32_t found =
-      runLatticeSearch(expansion, tables, nodes, open.bounded, start, goal, 1.0, result);
+      runLatticeSearch(expansion, tables, nodes, open.bounded, start, goal, 1.0, result, stop);
   if (found != kCountsTooLarge) return found;
   result.expanded = 0;
   result.generated = 0;
-  return runLatticeSearch(expansion, tables, nodes, open.exact, start, goal, 1.0, result);
+  return runLatticeSearch(expansion, tables, nodes, open.exact, start, goal, 1.0, result, stop);
 }
 
 /// A*'s successors: every allowed move of the node's wedge that keeps the pinch-wedge rule. The

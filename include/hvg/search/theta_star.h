@@ -20,7 +20,8 @@ namespace hvg {
 /// list, and the integer lattice line of sight. Edits to the grid are noticed at the next query.
 class AnyAngleLatticeSearch : public GridSearch {
  public:
-  SearchResult search(const Vertex& start, const Vertex& goal) override;
+  using GridSearch::search;
+  SearchResult search(const Vertex& start, const Vertex& goal, const StopCondition& stop) override;
 
  protected:
   /// lazy: Lazy Theta* (line of sight checked when a state is expanded, not when generated).

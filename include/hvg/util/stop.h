@@ -45,11 +45,12 @@ class StopCondition {
     return stopped_;
   }
 
-  /// As operator(), but asks the clock and the callback only every \p every calls (a power of
-  /// two), for loops whose steps take well under a microsecond.
+  /// As operator(), but asks the clock and the callback only on the first call and every
+  /// \p every calls after it (a power of two), for loops whose steps take well under a
+  /// microsecond.
   bool poll(uint32_t every = 64) const {
     if (stopped_) return true;
-    if (never() || (++calls_ & (every - 1)) != 0) return false;
+    if (never() || (calls_++ & (every - 1)) != 0) return false;
     return (*this)();
   }
 
