@@ -1,7 +1,12 @@
 # cmake --install: headers, libraries, the hvg command line and its data, the CMake package
-# (hvgConfig.cmake, targets hvg::hvg and, as the component "ompl", hvg::ompl) and hvg.pc.
+# (hvgConfig.cmake, targets hvg::hvg and, as the component "ompl", hvg::ompl), hvg.pc, and the
+# licence with the README and changelog under share/doc/hvg.
 include(CMakePackageConfigHelpers)
 set(HVG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hvg)
+
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
+              ${PROJECT_SOURCE_DIR}/CHANGELOG.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hvg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS hvg EXPORT hvgTargets

@@ -1,13 +1,20 @@
 #!/usr/bin/env bash
-# Static checks on the project's own code (docs/testing.md): clang-format-14 in check mode on every
-# tracked C/C++ file (each file finds its own .clang-format), then clang-tidy-14 with the root
-# .clang-tidy over the translation units of build/compile_commands.json, run in parallel.
-# Usage: scripts/check.sh [--all | file...]
-#   default  clang-format on every file, clang-tidy on the shipped code (src/, plugins/, demos/)
+# Static checks on the project's own code and text (docs/testing.md), in order:
+#   1. history words: the project's text (README, docs, comments, scripts, test names: tracked and
+#      new *.md *.h *.cpp *.sh *.py *.cmake *.in CMakeLists.txt) speaks of what the code does, not
+#      of who made it in which work period or for which tracker entry (history_pattern below).
+#      Each hit is printed as file:line: text. Before/after figures belong in CHANGELOG.md and
+#      docs/history/, which are checked for these words too.
+#   2. clang-format-14 in check mode on every tracked C/C++ file (each finds its .clang-format);
+#   3. clang-tidy-14 with the root .clang-tidy over the translation units of
+#      build/compile_commands.json, run in parallel.
+# Usage: scripts/check.sh [--all | --words | file...]
+#   default  all three; clang-tidy on the shipped code (src/, plugins/, apps/, demos/)
 #   --all    clang-tidy on the tests and benchmarks too (about 2.5x longer; docs/testing.md)
-#   file...  both checks on those files only
+#   --words  the history-word check only (no build needed; the ctest "history_words" runs it)
+#   file...  the three checks on those files only (--words file... : the word check on them)
 # A clang-tidy finding fails the check unless its file is listed in scripts/tidy-pending.txt
-# (findings in files other engineers own, reported to them; printed, not fatal).
+# (known findings, printed as pending, not fatal).
 # Environment: HVG_BUILD_DIR (for compile_commands.json), HVG_TIDY_JOBS (default nproc).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,10 +24,46 @@ cd "$ROOT"
 status=0
 
 all=0
-if [ "${1:-}" = "--all" ]; then
-  all=1
-  shift
+words_only=0
+case "${1:-}" in
+  --all) all=1; shift ;;
+  --words) words_only=1; shift ;;
+esac
+
+# 1. History words. Each alternative is a whole word or phrase, so that ordinary words pass
+#    ("leads to", "issues a query", "#include", OMPL's and CGAL's names); numbers only count after
+#    the tracker's words, or as "#N" after a preposition or in parentheses (not "#333", a colour).
+history_pattern='\<sessions?\>|\<session-?[0-9]|\<engineers?\>|\<(the|a|our) leads?\>'
+history_pattern+='|\<lead.s\>|\<integrators?\>|\<this branch\>|\<(issues?|PRs?|pull requests?) ?#?[0-9]+'
+history_pattern+='|\<(see|fix(es|ed)?|clos(es|ed)?|in|of|from|for|by) #[0-9]{1,4}\>|\(#[0-9]{1,4}\)'
+if [ "$#" -gt 0 ]; then
+  text_files=("$@")
+elif git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+  mapfile -t text_files < <(git ls-files --cached --others --exclude-standard -- '*.md' '*.h' \
+    '*.cpp' '*.sh' '*.py' '*.cmake' '*.in' 'CMakeLists.txt' '*/CMakeLists.txt' | sort -u)
+else  # a source tree without git (an unpacked archive): every such file but build folders
+  mapfile -t text_files < <(find . \( -name 'build*' -o -name '.git' \) -prune -o -type f \
+    \( -name '*.md' -o -name '*.h' -o -name '*.cpp' -o -name '*.sh' -o -name '*.py' \
+    -o -name '*.cmake' -o -name '*.in' -o -name CMakeLists.txt \) -print | sed 's|^\./||' | sort)
 fi
+word_hits=()
+for f in "${text_files[@]}"; do
+  [ -f "$f" ] || continue
+  case "$f" in test/fuzz/corpus/* | test/fuzz/regressions/*) continue ;; esac
+  # The pattern's own definition above is the one place these words may stand.
+  while IFS= read -r hit; do word_hits+=("$f:$hit"); done < <(grep -n -i -E "$history_pattern" "$f" |
+    grep -v 'history_pattern' || true)
+done
+if [ "${#word_hits[@]}" -ne 0 ]; then
+  echo "history words: ${#word_hits[@]} line(s) speak of how the project was made, not what it does"
+  echo "  (say what the code does; before/after figures go to CHANGELOG.md or docs/history/):"
+  printf '  %s\n' "${word_hits[@]}"
+  status=1
+else
+  echo "history words: ${#text_files[@]} files clean"
+fi
+if [ "$words_only" = 1 ]; then exit "$status"; fi
+
 tidy_scope='^(src|plugins|apps|demos)/'
 if [ "$#" -gt 0 ]; then
   files=("$@")
@@ -30,7 +73,7 @@ else
   if [ "$all" = 1 ]; then tidy_scope='.'; fi
 fi
 
-# 1. clang-format (a file may be a symlink's target style: bench/ompl, demos/ompl -> plugins/).
+# 2. clang-format (a file may be a symlink's target style: bench/ompl, demos/ompl -> plugins/).
 fmt_bad=()
 for f in "${files[@]}"; do
   case "$f" in *.cpp | *.h) ;; *) continue ;; esac
@@ -44,7 +87,7 @@ else
   echo "clang-format: ${#files[@]} files clean"
 fi
 
-# 2. clang-tidy over translation units (.cpp files in compile_commands.json).
+# 3. clang-tidy over translation units (.cpp files in compile_commands.json).
 if [ ! -f "$BUILD/compile_commands.json" ]; then
   echo "clang-tidy: no $BUILD/compile_commands.json (configure the Release build first)"
   exit 1

@@ -1,5 +1,5 @@
-# The engine: hvg::hvg. Depends on CGAL (with GMP and MPFR), Boost's headers, libpng and threads;
-# never on OMPL. One line a source: new files go in the list of their concern.
+# The engine: hvg::hvg. Depends on CGAL (with GMP and MPFR), Boost's headers, libpng, yaml-cpp and
+# threads; never on OMPL. One line a source: new files go in the list of their concern.
 set(HVG_GEOMETRY_SOURCES
     geometry/length.cpp
     geometry/point.cpp)

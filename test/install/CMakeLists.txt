@@ -38,3 +38,12 @@ if(TARGET doc)
   add_test(NAME doc COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc)
   set_tests_properties(doc PROPERTIES LABELS docs)
 endif()
+
+# The project's text speaks of what the code does, not of how it was made (scripts/check.sh
+# --words, docs/testing.md "Static checks"); history_words_test checks that the check can fail.
+add_test(NAME history_words COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check.sh --words
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME history_words_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/history_words_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/history_words)
+set_tests_properties(history_words history_words_test PROPERTIES LABELS install)

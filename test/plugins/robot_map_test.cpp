@@ -128,7 +128,7 @@ TEST_F(RobotMap, RosMapPlacesKnownCellsAtKnownWorldPoints) {
   EXPECT_EQ(map->getGrid().freeCount(), 21u);
   EXPECT_TRUE(validAt(si, map, -1.925, 1.525));  // cell (1, 0), white
   EXPECT_FALSE(validAt(si, map, -2.01, 1.525));  // outside the map
-  // The mirror the issue warned of: the same image read top row first, placed at the same origin,
+  // The mirror of a y-down reading: the same image read top row first, at the same origin,
   // has a free cell where the robot's map has a wall.
   const auto mirrored = std::make_shared<ob::GridMap>(
       hvg::readImageMap((dir_ / "room.pgm").string()), -2.0, 1.5, 0.05);
