@@ -12,22 +12,22 @@ SOURCE = pathlib.Path(os.environ.get("HVG_SOURCE_DIR", pathlib.Path(__file__).re
 SHARED = pathlib.Path(os.environ.get("HVG_SHARED_MAPS_DIR", SOURCE.parent / "shared" / "maps"))
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def source_dir():
     return SOURCE
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def berlin_file():
     return SOURCE / "data" / "Berlin_0_256.map"
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def berlin(berlin_file):
     return hvg.Grid.from_file(str(berlin_file))
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def shared_maps():
     if not (SHARED / "street").is_dir():
         pytest.skip(f"no shared maps at {SHARED}")

@@ -1,6 +1,7 @@
 """The docs' Python cannot rot: every python block of README.md and docs/*.md is a file of
 docs/examples/ (the C++ docs_test checks that it is included verbatim), every such file runs
-here, and the shell commands of docs/python.md that run python3 on the build tree work."""
+here, and the shell commands of docs/python.md and the README that run python3 on the build
+tree work."""
 import os
 import pathlib
 import re
@@ -66,11 +67,14 @@ def test_example_runs(example, tmp_path):
         assert (tmp_path / "picture.png").stat().st_size > 10000
 
 
-def test_the_shell_commands_of_python_md(tmp_path):
-    # Lines like `PYTHONPATH=build/python /usr/bin/python3 -c "..."`, run against this build.
-    text = (SOURCE / "docs" / "python.md").read_text()
-    commands = re.findall(r"^PYTHONPATH=build/python /usr/bin/python3 (-c .*)$", text, re.M)
-    assert commands
+def test_the_shell_commands_of_the_docs(tmp_path):
+    # Lines like `PYTHONPATH=build/python /usr/bin/python3 -c "..."` of docs/python.md and the
+    # README, run against this build.
+    commands = []
+    for doc in (SOURCE / "docs" / "python.md", SOURCE / "README.md"):
+        found = re.findall(r"^PYTHONPATH=build/python /usr/bin/python3 (-c .*)$", doc.read_text(), re.M)
+        assert found, doc
+        commands += found
     for c in commands:
         r = subprocess.run([sys.executable] + shlex.split(c), cwd=SOURCE, env=env(),
                            capture_output=True, text=True)

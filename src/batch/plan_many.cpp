@@ -48,16 +48,18 @@ void checkOptions(const PlanManyOptions& o) {
                 "\" takes grid paths, and the search \"" + o.search + "\" returns any-angle paths");
 }
 
-void planOne(Worker& w, const Shared& s, const PlanQuery& q, PlanResult& r) {
+void planOne(Worker& w, const Shared& s, const PlanQuery& q, const StopCondition& stop,
+             PlanResult& r) {
   const auto t0 = Clock::now();
-  r.search = w.search->search(q.start, q.goal);
+  r.search = w.search->search(q.start, q.goal, stop);
   r.searchMicros = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-  if (r.search.found) {
-    r.post = w.post->run(s.grid, r.search.path);
+  if (r.search.found && !r.search.stopped) {
+    r.post = w.post->run(s.grid, r.search.path, stop);
     if (s.options.checkPaths) r.check = validatePath(s.grid, r.post.path);
   }
   if (!s.options.keepSearchPath) LatticePath().swap(r.search.path);
-  r.ok = true;
+  r.ok = !r.search.stopped && !r.post.stopped;
+  if (!r.ok) r.error = "stopped while this query was planned";
 }
 
 void reportFinished(Shared& s) {
@@ -92,7 +94,7 @@ void work(Worker& w, Shared& s) {
       continue;
     }
     try {
-      planOne(w, s, s.queries[i], r);
+      planOne(w, s, s.queries[i], stop, r);
     } catch (const std::exception& e) {
       r = PlanResult();
       r.error = e.what();

@@ -36,12 +36,16 @@ Path withoutRepeats(const Path& path) {
 }  // namespace post_detail
 
 Path greedySmooth(const Grid& grid, const Path& path) {
+  return post_detail::greedySmoothUntil(grid, path, StopCondition{});
+}
+
+Path post_detail::greedySmoothUntil(const Grid& grid, const Path& path, const StopCondition& stop) {
   using namespace post_detail;
   requireValid(grid, path, "greedySmooth");
   Path input = withoutRepeats(path);  // not const: may be returned, by move
   Path cur = input;
   bool changed = true;
-  while (changed && cur.size() > 2) {
+  while (changed && cur.size() > 2 && !stop()) {
     changed = false;
     Path out{cur[0]};
     for (size_t i = 1; i + 1 < cur.size(); ++i) {

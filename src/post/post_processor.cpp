@@ -33,7 +33,8 @@ PostResult finish(Path out, const Path& input, Clock::time_point t0) {
 
 class NoPost final : public PostProcessor {
  public:
-  PostResult run(const Grid& grid, const Path& path) override {
+  using PostProcessor::run;
+  PostResult run(const Grid& grid, const Path& path, const StopCondition&) override {
     const auto t0 = Clock::now();
     requireNonEmpty(path, name());
     post_detail::requireValid(grid, path, name());
@@ -42,16 +43,19 @@ class NoPost final : public PostProcessor {
   const char* name() const override { return "none"; }
 };
 
-// greedy and stringpull: a free function of (grid, path).
+// greedy and stringpull: a free function of (grid, path, stop).
 class FunctionPost final : public PostProcessor {
  public:
-  using Function = Path (*)(const Grid&, const Path&);
+  using Function = Path (*)(const Grid&, const Path&, const StopCondition&);
   FunctionPost(const char* name, Function f) : name_(name), f_(f) {}
-  PostResult run(const Grid& grid, const Path& path) override {
+  using PostProcessor::run;
+  PostResult run(const Grid& grid, const Path& path, const StopCondition& stop) override {
     const auto t0 = Clock::now();
     requireNonEmpty(path, name_);
-    Path out = f_(grid, path);
-    return finish(std::move(out), path, t0);
+    Path out = f_(grid, path, stop);
+    PostResult r = finish(std::move(out), path, t0);
+    r.stopped = stop.stopped();
+    return r;
   }
   const char* name() const override { return name_; }
 
@@ -67,6 +71,7 @@ PostResult fromHvg(HvgResult h, Clock::time_point t0) {
   r.inputLength = h.inputLength;
   r.hasHvgStats = true;
   r.hvg = h.stats;
+  r.stopped = h.stats.stopped;
   r.graph = std::move(h.graph);
   r.micros = microsSince(t0);
   return r;
@@ -75,10 +80,11 @@ PostResult fromHvg(HvgResult h, Clock::time_point t0) {
 class HvgPost final : public PostProcessor {
  public:
   explicit HvgPost(const HvgOptions& options) : engine_(options) {}
-  PostResult run(const Grid& grid, const Path& path) override {
+  using PostProcessor::run;
+  PostResult run(const Grid& grid, const Path& path, const StopCondition& stop) override {
     const auto t0 = Clock::now();
     requireNonEmpty(path, name());
-    return fromHvg(engine_.run(grid, path), t0);
+    return fromHvg(engine_.run(grid, path, stop), t0);
   }
   const char* name() const override { return "hvg"; }
 
@@ -89,10 +95,11 @@ class HvgPost final : public PostProcessor {
 class HvgPlusPost final : public PostProcessor {
  public:
   HvgPlusPost(const HvgOptions& options, const HvgPlusOptions& plus) : plus_(options, plus) {}
-  PostResult run(const Grid& grid, const Path& path) override {
+  using PostProcessor::run;
+  PostResult run(const Grid& grid, const Path& path, const StopCondition& stop) override {
     const auto t0 = Clock::now();
     requireNonEmpty(path, name());
-    PostResult r = fromHvg(plus_.run(grid, path), t0);
+    PostResult r = fromHvg(plus_.run(grid, path, stop), t0);
     r.hasPlusStats = true;
     r.plus = plus_.lastStats();
     return r;
@@ -129,12 +136,12 @@ const std::vector<PostEntry>& registry() {
        false},
       {"greedy",
        [](const PostOptions&) -> std::unique_ptr<PostProcessor> {
-         return std::make_unique<FunctionPost>("greedy", &greedySmooth);
+         return std::make_unique<FunctionPost>("greedy", &post_detail::greedySmoothUntil);
        },
        false},
       {"stringpull",
        [](const PostOptions&) -> std::unique_ptr<PostProcessor> {
-         return std::make_unique<FunctionPost>("stringpull", &stringPull);
+         return std::make_unique<FunctionPost>("stringpull", &post_detail::stringPullUntil);
        },
        true},
   };

@@ -171,6 +171,10 @@ Pulled funnel(const Vertex& s, const Vertex& g, const std::vector<Cell>& cells) 
 }  // namespace
 
 Path stringPull(const Grid& grid, const Path& path) {
+  return post_detail::stringPullUntil(grid, path, StopCondition{});
+}
+
+Path post_detail::stringPullUntil(const Grid& grid, const Path& path, const StopCondition& stop) {
   using namespace post_detail;
   requireValid(grid, path, "stringPull");
   Path input = withoutRepeats(path);  // not const: may be returned, by move
@@ -243,7 +247,7 @@ Path stringPull(const Grid& grid, const Path& path) {
   std::vector<Cell> cells = corridor.cells();
   Pulled pulled = funnel(s, g, cells);
   const size_t maxRounds = 4 * cells.size() + 64;
-  for (size_t round = 0; round < maxRounds; ++round) {
+  for (size_t round = 0; round < maxRounds && !stop(); ++round) {
     // Re-route the corridor around vertices with four free cells where the string turns, from
     // the goal back so the indices before each change stay put.
     std::vector<Cell> next = cells;

@@ -194,10 +194,13 @@ TEST(PlanMany, ProgressCountsEveryFinishedQueryInOrder) {
 TEST(PlanMany, AStopConditionLeavesTheRestStopped) {
   const Grid g = test::randomGrid(40, 40, 0.25, 5);
   const std::vector<PlanQuery> qs = randomQueries(g, 50, 6);
-  std::atomic<size_t> started{0};
+  std::atomic<bool> enough{false};
   PlanManyOptions o;
   o.jobs = 2;
-  o.stop = StopCondition([&started] { return started++ >= 10; });
+  o.progress = [&enough](size_t finished) {
+    if (finished == 10) enough = true;
+  };
+  o.stop = StopCondition([&enough] { return enough.load(); });
   const std::vector<PlanResult> r = planMany(g, qs, o);
   size_t ran = 0;
   size_t stopped = 0;
@@ -206,7 +209,29 @@ TEST(PlanMany, AStopConditionLeavesTheRestStopped) {
     stopped += !x.ok && x.error.find("stopped") != std::string::npos;
   }
   EXPECT_EQ(ran + stopped, qs.size());
-  EXPECT_EQ(ran, 10u);  // the first ten checks, whichever worker made them
+  EXPECT_GE(ran, 10u);
+  EXPECT_LE(ran, 11u);  // the other worker's query may finish before it looks
+}
+
+TEST(PlanMany, AStopDuringAQueryStopsItsSearch) {
+  const Grid g = test::randomGrid(300, 300, 0.3, 12);
+  std::mt19937_64 rng(1);
+  Vertex s = test::randomVertexTouchingFree(g, rng);
+  Vertex t = s;
+  while (distance(s, t) < 300) t = test::randomVertexTouchingFree(g, rng);
+  std::atomic<int> checks{0};
+  PlanManyOptions o;
+  o.search = "astar";
+  o.jobs = 1;
+  o.stop = StopCondition([&checks] { return checks++ > 0; });  // fires at the second check
+  const std::vector<PlanResult> r = planMany(g, {{s, t}}, o);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].ok);
+  EXPECT_TRUE(r[0].search.stopped);
+  EXPECT_NE(r[0].error.find("stopped while"), std::string::npos) << r[0].error;
+  EXPECT_GE(checks.load(), 2);
+  o.stop = StopCondition();
+  EXPECT_TRUE(planMany(g, {{s, t}}, o)[0].ok);
 }
 
 TEST(PlanMany, ACallbackThatThrowsStopsTheBatchAndReachesTheCaller) {

@@ -62,6 +62,26 @@ TEST_P(EveryPostProcessor, ValidNeverLongerEndsKeptOnRandomGrids) {
   }
 }
 
+TEST_P(EveryPostProcessor, AFiredStopGivesAValidPathNeverLonger) {
+  const std::string name = GetParam();
+  const std::unique_ptr<PostProcessor> post = makePostProcessor(name);
+  const StopCondition fired = StopCondition::after(0);
+  int stopped = 0;
+  const int paths = test::forRandomGridPaths(31, 20, 3, [&](const test::RandomGridPath& q) {
+    const PostResult r = post->run(q.grid, q.gridPath, fired);
+    test::expectValidPostPath(q.grid, q.gridPath, r.path, name + " stopped");
+    stopped += r.stopped;
+    // Never stopped: the full answer.
+    EXPECT_FALSE(post->run(q.grid, q.gridPath, StopCondition()).stopped);
+  });
+  EXPECT_GT(paths, 30);
+  if (name == "none") {
+    EXPECT_EQ(stopped, 0);  // nothing to stop
+  } else {
+    EXPECT_GT(stopped, 0);
+  }
+}
+
 TEST_P(EveryPostProcessor, BadInputIsAnHvgError) {
   const std::unique_ptr<PostProcessor> post = makePostProcessor(GetParam());
   const Grid g = gridFromRows({"...", ".@.", "..."});

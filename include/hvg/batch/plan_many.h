@@ -45,16 +45,17 @@ struct PlanManyOptions {
   /// Called after each finished query with the number finished so far, by the worker that
   /// finished it; the calls are serialised and their counts increase.
   std::function<void(size_t finished)> progress;
-  /// Checked by each worker (on its own copy) before each query: once it fires, the queries not
-  /// yet started are reported as stopped. A callback in it is called from every worker, so it
-  /// must be thread-safe.
+  /// Checked by each worker (on its own copy) before each query, and by its search and
+  /// post-processor while they run: once it fires, the query being planned gives up (its
+  /// result keeps what was found, with ok false) and the queries not yet started are reported
+  /// as stopped. A callback in it is called from every worker, so it must be thread-safe.
   StopCondition stop;
 };
 
 /// The outcome of one query of a batch.
 struct PlanResult {
-  /// The query ran: false if it threw (a start or goal outside the map or touching no free cell,
-  /// an input the post-processor refused) or was stopped; error then says why.
+  /// The query ran to its end: false if it threw (a start or goal outside the map or touching
+  /// no free cell, an input the post-processor refused) or was stopped; error then says why.
   bool ok = false;
   std::string error;          ///< the exception's message when !ok
   SearchResult search;        ///< the search's result (search.found: a path exists)

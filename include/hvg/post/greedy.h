@@ -4,6 +4,7 @@
 
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
+#include "hvg/util/stop.h"
 
 namespace hvg {
 
@@ -15,6 +16,11 @@ namespace hvg {
 Path greedySmooth(const Grid& grid, const Path& path);
 
 namespace post_detail {
+
+/// greedySmooth, but no sweep starts once \p stop has fired (checked before each sweep): the
+/// result is then the last whole sweep's, valid and never longer than the input
+/// (stop.stopped() tells whether it fired). makePostProcessor("greedy") runs it.
+Path greedySmoothUntil(const Grid& grid, const Path& path, const StopCondition& stop);
 
 /// The path may bend at p (arriving from a, leaving to b): false only at a lattice pinch where
 /// a and b lie in different free wedges.

@@ -10,6 +10,7 @@
 #include "hvg/engine/hvg.h"
 #include "hvg/geometry/point.h"
 #include "hvg/post/hvg_plus.h"
+#include "hvg/util/stop.h"
 
 namespace hvg {
 
@@ -28,6 +29,9 @@ struct PostResult {
   double length = 0.0;       ///< its Euclidean length
   double inputLength = 0.0;  ///< the input's Euclidean length
   double micros = 0.0;       ///< wall time of the run
+  /// The stop condition fired before the run finished: path is the best valid one found by
+  /// then, never longer than the input.
+  bool stopped = false;
   /// hvg and hvgplus: HVG's statistics are in hvg (zero for the others).
   bool hasHvgStats = false;
   HvgStats hvg;  ///< HVG's statistics (hasHvgStats); hvgplus: totalMicros covers the whole run
@@ -44,12 +48,22 @@ struct PostResult {
 class PostProcessor {
  public:
   virtual ~PostProcessor() = default;
-  /// Post-processes path on grid. Throws hvg::Error if the path is empty or not valid
-  /// (validatePath's message; hvg and hvgplus with validateInput off check only the range), or,
-  /// for stringpull, not a grid path (unit and diagonal moves between lattice points).
-  virtual PostResult run(const Grid& grid, const Path& path) = 0;
-  /// As run(grid, Path), for a path of lattice vertices (a search's path).
-  PostResult run(const Grid& grid, const LatticePath& path) { return run(grid, toPath(path)); }
+  /// Post-processes path on grid, giving up soon after \p stop fires (PostResult::stopped):
+  /// hvg and hvgplus check it as HvgEngine::run and HvgPlus::run do, greedy before each sweep,
+  /// stringpull before each re-routing round, none never. Throws hvg::Error if the path is empty
+  /// or not valid (validatePath's message; hvg and hvgplus with validateInput off check only the
+  /// range), or, for stringpull, not a grid path (unit and diagonal moves between lattice points).
+  virtual PostResult run(const Grid& grid, const Path& path, const StopCondition& stop) = 0;
+  /// As run(grid, path, stop) with a condition that never fires.
+  PostResult run(const Grid& grid, const Path& path) { return run(grid, path, StopCondition{}); }
+  /// As run(grid, Path, stop), for a path of lattice vertices (a search's path).
+  PostResult run(const Grid& grid, const LatticePath& path, const StopCondition& stop) {
+    return run(grid, toPath(path), stop);
+  }
+  /// As run(grid, Path), for a path of lattice vertices.
+  PostResult run(const Grid& grid, const LatticePath& path) {
+    return run(grid, toPath(path), StopCondition{});
+  }
   /// The name makePostProcessor takes (none, hvg, hvgplus, greedy, stringpull).
   virtual const char* name() const = 0;
 };

@@ -5,6 +5,7 @@
 
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
+#include "hvg/util/stop.h"
 
 namespace hvg {
 
@@ -16,5 +17,15 @@ namespace hvg {
 /// without repeated points, is returned). Throws hvg::Error if the input is empty, invalid, or not
 /// a grid path.
 Path stringPull(const Grid& grid, const Path& path);
+
+namespace post_detail {
+
+/// stringPull, but no re-routing round starts once \p stop has fired (checked before each
+/// round): the result is then the string of the last whole round if it is valid and not
+/// longer than the input, else the input (stop.stopped() tells whether it fired).
+/// makePostProcessor("stringpull") runs it.
+Path stringPullUntil(const Grid& grid, const Path& path, const StopCondition& stop);
+
+}  // namespace post_detail
 
 }  // namespace hvg
