@@ -4,7 +4,8 @@
 usage: plot_batch.py --csv FILE --image FILE.png [--table FILE.md]
 
 Per method and job count: the median queries per second over the repetitions (bars: min-max),
-the speed-up over one job, and the peak RSS, with the memory an extra worker adds as a share of
+the speed-up over one job, the CPU time (on a shared machine the wall time is not the planner's
+alone; the CPU time is), and the peak RSS, with the memory an extra worker adds as a share of
 what the one worker used beyond the process, map and scenario."""
 import argparse
 import csv
@@ -32,7 +33,8 @@ def read(path):
 
 
 def summarise(rows):
-    """{method: {jobs: (median q/s, min, max, median peak KB, median before KB)}}, in CSV order."""
+    """{method: {jobs: (median q/s, min, max, median peak KB, median before KB, median CPU s)}},
+    in CSV order."""
     out = {}
     for r in rows:
         out.setdefault(r["method"], {}).setdefault(int(r["jobs"]), []).append(r)
@@ -47,6 +49,7 @@ def summarise(rows):
                 max(qps),
                 statistics.median(float(r["peak_rss_kb"]) for r in rs),
                 statistics.median(float(r["rss_before_kb"]) for r in rs),
+                statistics.median(float(r["cpu_s"]) for r in rs),
             )
     return summary
 
@@ -88,16 +91,16 @@ def plot(summary, machine, rows, image):
 
 def table(summary):
     lines = [
-        "| method | jobs | queries/s (median) | speed-up over 1 job | peak RSS MB | extra worker's memory / first worker's |",
-        "|---|---|---|---|---|---|",
+        "| method | jobs | queries/s (median) | speed-up over 1 job | CPU s (median) | peak RSS MB | extra worker's memory / first worker's |",
+        "|---|---|---|---|---|---|---|",
     ]
     for method, by_jobs in summary.items():
         one = by_jobs[min(by_jobs)]
         own = one[3] - one[4]  # the one worker's memory beyond process, map and scenario
-        for jobs, (qps, _, _, peak, _) in sorted(by_jobs.items()):
+        for jobs, (qps, _, _, peak, _, cpu) in sorted(by_jobs.items()):
             extra = "" if jobs == 1 or own <= 0 else f"{(peak - one[3]) / (jobs - 1) / own:.2f}"
             lines.append(
-                f"| {method} | {jobs} | {qps:.0f} | {qps / one[0]:.2f}x | {peak / 1024:.1f} | {extra} |"
+                f"| {method} | {jobs} | {qps:.0f} | {qps / one[0]:.2f}x | {cpu:.3f} | {peak / 1024:.1f} | {extra} |"
             )
     return "\n".join(lines) + "\n"
 

@@ -43,8 +43,9 @@ if pixels.shape[0] < 200 or (pixels[..., :3] < 0.5).sum() < 1000:
 text = open(table).read()
 # jps+hvg: medians 100 (1 job) and 190 (2 jobs): 1.90x; the extra worker: (16384 - 10240) KB
 # against the first worker's 10240 - 2048 KB: 0.75. astar+hvg: 95 / 50 = 1.90x, 6144 / 6144 = 1.00.
-for line in ["| jps+hvg | 1 | 100 | 1.00x | 10.0 |  |", "| jps+hvg | 2 | 190 | 1.90x | 16.0 | 0.75 |",
-             "| astar+hvg | 2 | 95 | 1.90x | 14.0 | 1.00 |"]:
+for line in ["| jps+hvg | 1 | 100 | 1.00x | 1.000 | 10.0 |  |",
+             "| jps+hvg | 2 | 190 | 1.90x | 1.000 | 16.0 | 0.75 |",
+             "| astar+hvg | 2 | 95 | 1.90x | 1.000 | 14.0 | 1.00 |"]:
     if line not in text:
         failures.append(f"missing table line {line!r} in:\n{text}")
 if failures:
