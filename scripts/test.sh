@@ -15,7 +15,7 @@ ASAN_BUILD="${HVG_ASAN_BUILD_DIR:-$ROOT/build-asan}"
 JOBS="$(nproc)"
 LOGS="$BUILD/test-logs"
 # Too slow under ASan for CI (docs/testing.md has their times); the Release suite runs them.
-SANITIZER_SKIP='SharedMaps|^outside_projects$|^python_install$|^doc$'
+SANITIZER_SKIP='SharedMaps|^outside_projects$|^doc$'
 
 bash "$ROOT/scripts/install-deps.sh"
 start=$SECONDS
@@ -36,15 +36,15 @@ if [ "${HVG_TEST_QUICK:-0}" = 1 ]; then
   exit 0
 fi
 
-# ASan + UBSan. Only what the suite runs is built: the test executables and bin/hvg (the CLI
-# tests run it); no benchmark, no demo.
+# ASan + UBSan. Only what the suite runs is built: the test executables, bin/hvg (the CLI
+# tests run it) and the Python module (python_tests preloads the runtime); no benchmark, no demo.
 if [ ! -f "$ASAN_BUILD/build.ninja" ]; then
   cmake -S "$ROOT" -B "$ASAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DHVG_SANITIZE=ON -DHVG_BUILD_BENCH=OFF \
     ${HVG_SHARED_MAPS_DIR:+-DHVG_SHARED_MAPS_DIR="$HVG_SHARED_MAPS_DIR"}
 fi
 mapfile -t asan_targets < <(ninja -C "$ASAN_BUILD" -t targets all |
-  sed -n -E 's/^([A-Za-z0-9_]+_test|example_[a-z_]+|hvg_cli): phony$/\1/p' | grep -v '^cmake_')
+  sed -n -E 's/^([A-Za-z0-9_]+_test|example_[a-z_]+|hvg_cli|hvg_python): phony$/\1/p' | grep -v '^cmake_')
 asan_ok=1
 cmake --build "$ASAN_BUILD" --parallel "$JOBS" --target "${asan_targets[@]}" || asan_ok=0
 stamp "ASan+UBSan build done"

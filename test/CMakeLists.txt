@@ -91,13 +91,27 @@ add_test(NAME plot_batch_test
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_batch_test)
 set_tests_properties(plot_batch_test PROPERTIES LABELS bench)
 # The Python module's pytest suite (python/tests, docs/python.md) on the build tree's package.
-if(TARGET hvg_python)
+# Under ASan the interpreter is not instrumented: the runtime (and libstdc++, whose __cxa_throw
+# ASan intercepts) is preloaded, and the interpreter's own allocations kept until exit are
+# suppressed. Not under TSan (it cannot be preloaded into an uninstrumented program).
+if(TARGET hvg_python AND NOT HVG_TSAN)
+  set(_hvg_python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+      "HVG_SHARED_MAPS_DIR=${HVG_SHARED_MAPS_DIR}" "HVG_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "HVG_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+  if(HVG_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE _hvg_asan_lib OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE _hvg_stdcxx_lib OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _hvg_python_env "LD_PRELOAD=${_hvg_asan_lib} ${_hvg_stdcxx_lib}"
+         "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1"
+         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan-python.supp:print_suppressions=0")
+  endif()
   add_test(NAME python_tests
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${PROJECT_SOURCE_DIR}/python/tests)
-  set_tests_properties(python_tests PROPERTIES
-    LABELS python TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HVG_SHARED_MAPS_DIR=${HVG_SHARED_MAPS_DIR};HVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};HVG_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+  set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 600
+                                               ENVIRONMENT "${_hvg_python_env}")
 endif()
 if(TARGET hvg_bench_support)
   hvg_add_test(homology_test LABEL bench SOURCES bench/homology_test.cpp LIBS hvg_bench_support)

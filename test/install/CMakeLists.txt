@@ -40,7 +40,7 @@ endif()
 
 # The Python package installed both ways of docs/python.md (cmake --install, pip), used from
 # outside the source tree.
-if(TARGET hvg_python)
+if(TARGET hvg_python AND NOT HVG_SANITIZE AND NOT HVG_TSAN)
   add_test(NAME python_install
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_install.sh ${PROJECT_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python_install
