@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "hvg/util/cxx_standard.h"
+
 namespace hvg {
 
 /// A point in the plane, in cell units.

@@ -9,6 +9,8 @@
 #include <new>
 #include <type_traits>
 
+#include "hvg/util/cxx_standard.h"
+
 namespace hvg::search_detail {
 
 /// Slots of Payload, each unseen, open or closed in the current query, with a 4-bit tag the search

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hvg/util/cxx_standard.h"
+
 namespace hvg {
 
 /// Base class of every error hvg throws for bad input.

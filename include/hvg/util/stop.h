@@ -7,6 +7,8 @@
 #include <functional>
 #include <utility>
 
+#include "hvg/util/cxx_standard.h"
+
 namespace hvg {
 
 /// A stop condition, checked by searches and the HVG engine between their steps, so that a call

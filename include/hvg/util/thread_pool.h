@@ -14,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include "hvg/util/cxx_standard.h"
+
 namespace hvg {
 
 /// A fixed set of worker threads, created once, that run parallelFor loops.
