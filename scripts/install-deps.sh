@@ -7,7 +7,7 @@ PACKAGES=(
   libompl-dev libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libboost-filesystem-dev
   libboost-serialization-dev libboost-system-dev
   libgtest-dev libbenchmark-dev libpng-dev libcairo2-dev nlohmann-json3-dev libcli11-dev
-  libyaml-cpp-dev doxygen python3-matplotlib time
+  libyaml-cpp-dev doxygen python3-matplotlib time help2man dpkg-dev file
   clang-format-14 clang-tidy-14 clang-14 libclang-rt-14-dev
 )
 
