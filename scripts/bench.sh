@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # The paper's experiments in one command (docs/benchmarks.md): builds Release, runs every
-# experiment one after the other (never two timing runs at once), writes CSV under
-# bench/results/<UTC date>/ and draws the plots into docs/images/bench/.
+# experiment one after the other (never two timing runs at once) and writes CSV, plots and a
+# summary. The full run writes under bench/results/<UTC date>/, draws the plots into
+# docs/images/bench/ and rewrites the tables of docs/benchmarks.md from its CSV; a quick run
+# writes everything under bench/results/quick-<UTC date>/ and touches no committed figure.
 #   bash scripts/bench.sh [--quick] [--pairs N] [--per-map N] [--only LIST] [--no-plots]
 #     --quick      a smoke run (under 10 minutes on 2 cores): one pair on the big maps, fewer queries
 #     --pairs N    far-apart pairs per generated map in experiments 1 and 2 (default: by size)
 #     --per-map N  scenario queries per map in experiments 3 and 4
 #     --only LIST  comma-separated subset of: size,density,cost,internals,memory,ompl
 # Environment: HVG_SHARED_MAPS (default ../shared/maps beside the checkout), HVG_BUILD_DIR
-# (default build/, which must be a Release build), HVG_BENCH_OUT (default bench/results/<date>).
+# (default build/, which must be a Release build), HVG_BENCH_OUT (the CSV folder),
+# HVG_BENCH_IMAGES (the plots' folder). With either set, or --only, docs/ is left alone.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -24,7 +27,7 @@ while [ $# -gt 0 ]; do
     --per-map) PER_MAP="$2"; shift ;;
     --only) ONLY="$2"; shift ;;
     --no-plots) PLOTS=0 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "bench.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -48,7 +51,20 @@ if [ ! -d "$MAPS/street/512" ]; then
   echo "bench.sh: no shared maps at $MAPS (set HVG_SHARED_MAPS)" >&2
   exit 2
 fi
-OUT="${HVG_BENCH_OUT:-$ROOT/bench/results/$(date -u +%Y-%m-%d)}"
+DAY="$(date -u +%Y-%m-%d)"
+if [ $QUICK = 1 ]; then
+  OUT="${HVG_BENCH_OUT:-$ROOT/bench/results/quick-$DAY}"
+  IMAGES="${HVG_BENCH_IMAGES:-$OUT/images}"
+else
+  OUT="${HVG_BENCH_OUT:-$ROOT/bench/results/$DAY}"
+  IMAGES="${HVG_BENCH_IMAGES:-$ROOT/docs/images/bench}"
+fi
+# Only a full run of every experiment into the default folders updates what docs/ shows.
+UPDATE_DOCS=0
+if [ $QUICK = 0 ] && [ -z "${HVG_BENCH_OUT:-}" ] && [ -z "${HVG_BENCH_IMAGES:-}" ] &&
+   [ "$ONLY" = "size,density,cost,internals,memory,ompl" ] && [ -z "$PAIRS$PER_MAP" ]; then
+  UPDATE_DOCS=1
+fi
 CACHE="$ROOT/bench/results/maps"  # generated maps: deterministic, so made once
 mkdir -p "$OUT" "$CACHE"
 HVG_GIT_COMMIT="$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)"
@@ -182,11 +198,14 @@ if wants ompl; then
 fi
 
 if [ $PLOTS = 1 ]; then
-  step "plots into docs/images/bench/, summary $OUT/summary.md"
+  step "plots into $IMAGES, summary $OUT/summary.md"
   PY=/usr/bin/python3  # Debian's, which has python3-matplotlib (not a pyenv or venv python)
   [ -x "$PY" ] || PY=python3
-  "$PY" "$ROOT/scripts/plot_bench.py" --results "$OUT" --images "$ROOT/docs/images/bench" \
-    --summary "$OUT/summary.md"
-  cp "$OUT/summary.md" "$ROOT/docs/images/bench/summary.md"
+  "$PY" "$ROOT/scripts/plot_bench.py" --results "$OUT" --images "$IMAGES" --summary "$OUT/summary.md"
+  cp "$OUT/summary.md" "$IMAGES/summary.md"
+  if [ $UPDATE_DOCS = 1 ]; then
+    "$PY" "$ROOT/scripts/plot_bench.py" --results "$OUT" --doc "$ROOT/docs/benchmarks.md"
+    step "docs/benchmarks.md: tables rewritten from $OUT; update its prose and header to this run"
+  fi
 fi
 step "done in $(((SECONDS - T0) / 60)) min $(((SECONDS - T0) % 60)) s"

@@ -81,6 +81,11 @@ add_test(NAME plot_bench_test
          COMMAND ${HVG_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_bench_test.py
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_bench_test)
 set_tests_properties(plot_bench_test PROPERTIES LABELS bench)
+# docs/benchmarks.md's tables are those scripts/plot_bench.py computes from the run the page names.
+add_test(NAME benchmarks_doc
+         COMMAND ${HVG_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/plot_bench.py
+                 --check-doc ${PROJECT_SOURCE_DIR}/docs/benchmarks.md)
+set_tests_properties(benchmarks_doc PROPERTIES LABELS "bench;docs")
 if(TARGET hvg_bench_support)
   hvg_add_test(homology_test LABEL bench SOURCES bench/homology_test.cpp LIBS hvg_bench_support)
 endif()
