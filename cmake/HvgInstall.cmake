@@ -1,10 +1,10 @@
 # cmake --install: headers, libraries, the hvg command line and its data, the CMake package
 # (hvgConfig.cmake, targets hvg::hvg and, as the component "ompl", hvg::ompl), hvg.pc, and the
-# licence with the README and changelog under share/doc/hvg.
+# licence, the third-party notice, the README and the changelog under share/doc/hvg.
 include(CMakePackageConfigHelpers)
 set(HVG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hvg)
 
-install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/NOTICE ${PROJECT_SOURCE_DIR}/README.md
               ${PROJECT_SOURCE_DIR}/CHANGELOG.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # The documentation's programs and set-ups (engine.cpp, ompl_rrtconnect.cpp, robot_maps.cpp, the

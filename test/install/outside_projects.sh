@@ -50,7 +50,7 @@ step "cmake --install $BUILD --prefix $PREFIX"
 cmake --install "$BUILD" --prefix "$PREFIX" > "$WORK/install.log"
 for f in include/hvg/engine/hvg.h include/hvg_ompl/HVGPathSimplifier.h bin/hvg \
          share/hvg/Berlin_0_256.map share/hvg/floorplan.yaml share/hvg/floorplan.png \
-         share/doc/hvg/LICENSE share/doc/hvg/README.md share/doc/hvg/CHANGELOG.md \
+         share/doc/hvg/LICENSE share/doc/hvg/NOTICE share/doc/hvg/README.md share/doc/hvg/CHANGELOG.md \
          share/doc/hvg/examples/robot_maps.cpp share/man/man1/hvg.1.gz; do
   test -e "$PREFIX/$f" || { echo "not installed: $f"; exit 1; }
 done
@@ -181,7 +181,7 @@ for dep in libompl-dev libeigen3-dev libboost-filesystem-dev; do
   field Recommends | tr ',' '\n' | grep -q "^ *$dep\( \|$\)" ||
     { cat "$WORK/deb-info.txt"; echo "Recommends lacks $dep"; exit 1; }
 done
-for f in ./usr/bin/hvg ./usr/share/man/man1/hvg.1.gz ./usr/share/doc/hvg/LICENSE \
+for f in ./usr/bin/hvg ./usr/share/man/man1/hvg.1.gz ./usr/share/doc/hvg/LICENSE ./usr/share/doc/hvg/NOTICE \
          ./usr/share/hvg/floorplan.yaml ./usr/share/hvg/Berlin_0_256.map \
          ./usr/include/hvg/engine/hvg.h ./usr/include/hvg_ompl/GridHVG.h ./usr/lib/libhvg.a \
          ./usr/lib/cmake/hvg/hvgConfig.cmake ./usr/lib/pkgconfig/hvg.pc; do
