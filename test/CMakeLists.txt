@@ -113,6 +113,11 @@ if(TARGET hvg_python AND NOT HVG_TSAN)
   set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 600
                                                ENVIRONMENT "${_hvg_python_env}")
 endif()
+# docs/benchmarks.md's tables are those scripts/plot_bench.py computes from the run the page names.
+add_test(NAME benchmarks_doc
+         COMMAND ${HVG_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/plot_bench.py
+                 --check-doc ${PROJECT_SOURCE_DIR}/docs/benchmarks.md)
+set_tests_properties(benchmarks_doc PROPERTIES LABELS "bench;docs")
 if(TARGET hvg_bench_support)
   hvg_add_test(homology_test LABEL bench SOURCES bench/homology_test.cpp LIBS hvg_bench_support)
 endif()
