@@ -10,7 +10,7 @@ set(CPACK_PACKAGE_DESCRIPTION
     "hvg tautens a grid path, or any valid 2D polyline on an occupancy grid, with the Homotopic
 Visibility Graph (Senthil Kumar, Aine, Likhachev, AAAI 2021). The package holds the command line
 hvg (plan, scen, gen, demo) with its man page and data, the C++17 engine library (hvg::hvg), the
-OMPL plugin (hvg::ompl), their headers, a CMake package and hvg.pc.")
+OMPL plugin (hvg::ompl), their headers, a CMake package and hvg.pc, and the Python module hvg.")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
@@ -25,6 +25,11 @@ endif()
 if(TARGET hvg_ompl)
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
       "libompl-dev (>= 1.5), libeigen3-dev, libboost-filesystem-dev, libboost-serialization-dev, libboost-system-dev")
+endif()
+# The Python module (python/) imports numpy.
+if(TARGET hvg_python)
+  list(APPEND CPACK_DEBIAN_PACKAGE_RECOMMENDS python3-numpy)
+  list(JOIN CPACK_DEBIAN_PACKAGE_RECOMMENDS ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS)
 endif()
 set(CPACK_SOURCE_IGNORE_FILES "/\\\\.git/" "/build[^/]*/" "/bench/results/")
 include(CPack)
