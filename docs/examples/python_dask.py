@@ -24,7 +24,8 @@ def main(address=None, path="data/Berlin_0_256.map"):
     goals = np.array([[int(c[6]), int(c[7])] for c in rows])
     if address is None:
         with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                          dashboard_address=None, silence_logs=40) as cluster, Client(cluster) as client:
+                          dashboard_address=None, silence_logs=40) as cluster, \
+                Client(cluster) as client:
             client.wait_for_workers(2)
             batch = plan_on_cluster(client, grid, starts, goals, parts=8)
             workers = len(client.scheduler_info()["workers"])
