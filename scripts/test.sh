@@ -27,21 +27,24 @@ mkdir -p "$LOGS"
 stamp "Release build done"
 (cd "$BUILD" && ctest --output-on-failure --parallel "$JOBS" --timeout 900) 2>&1 |
   tee "$LOGS/release.log" || failed+=("Release suite")
+# The pytest suite ran as the ctest python_tests: its closing line, for the summary.
+grep -E '^[0-9]+ (passed|failed).* in [0-9.]+s' "$BUILD/Testing/Temporary/LastTest.log" |
+  tail -1 >"$LOGS/python.log" || true
 stamp "Release suite done"
 if [ "${HVG_TEST_QUICK:-0}" = 1 ]; then
   [ "${#failed[@]}" -eq 0 ] || exit 1
   exit 0
 fi
 
-# ASan + UBSan. Only what the suite runs is built: the test executables and bin/hvg (the CLI
-# tests run it); no benchmark, no demo.
+# ASan + UBSan. Only what the suite runs is built: the test executables, bin/hvg (the CLI
+# tests run it) and the Python module (python_tests preloads the runtime); no benchmark, no demo.
 if [ ! -f "$ASAN_BUILD/build.ninja" ]; then
   cmake -S "$ROOT" -B "$ASAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DHVG_SANITIZE=ON -DHVG_BUILD_BENCH=OFF \
     ${HVG_SHARED_MAPS_DIR:+-DHVG_SHARED_MAPS_DIR="$HVG_SHARED_MAPS_DIR"}
 fi
 mapfile -t asan_targets < <(ninja -C "$ASAN_BUILD" -t targets all |
-  sed -n -E 's/^([A-Za-z0-9_]+_test|example_[a-z_]+|hvg_cli): phony$/\1/p' | grep -v '^cmake_')
+  sed -n -E 's/^([A-Za-z0-9_]+_test|example_[a-z_]+|hvg_cli|hvg_python): phony$/\1/p' | grep -v '^cmake_')
 asan_ok=1
 cmake --build "$ASAN_BUILD" --parallel "$JOBS" --target "${asan_targets[@]}" || asan_ok=0
 stamp "ASan+UBSan build done"
@@ -73,6 +76,7 @@ echo "hvg test summary:"
 summary "Release     " "$LOGS/release.log"
 summary "ASan+UBSan  " "$LOGS/asan.log"
 summary "TSan        " "$LOGS/tsan.log"
+echo "  Python (pytest, in the Release suite): $(cat "$LOGS/python.log" 2>/dev/null || true)"
 echo "  static checks: $(tail -1 "$LOGS/check.log")"
 if [ "${#failed[@]}" -ne 0 ]; then
   printf 'hvg test: FAILED: %s\n' "${failed[@]}"
