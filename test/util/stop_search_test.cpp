@@ -25,6 +25,12 @@ StopCondition afterChecks(int n) {
   return StopCondition([count, n] { return (*count)++ >= n; });
 }
 
+HvgOptions oneThread() {
+  HvgOptions o;
+  o.threads = 1;
+  return o;
+}
+
 Grid bundledMap() { return readMovingAiMap(test::sourceDir() + "/data/Berlin_0_256.map"); }
 
 TEST(StopSearch, EverySearchStopsAndSaysSo) {
@@ -60,7 +66,9 @@ TEST(StopSearch, DeadlineStopsALongSearchSoon) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     // The bound is about the checks' spacing, not CPU speed: a full search takes far longer.
     EXPECT_TRUE(r.stopped || r.found);
-    if (r.stopped) EXPECT_LT(ms, 500.0);
+    if (r.stopped) {
+      EXPECT_LT(ms, 500.0);
+    }
   }
 }
 
@@ -78,7 +86,7 @@ class StopEngine : public ::testing::Test {
 };
 
 TEST_F(StopEngine, FiredAtOnceReturnsTheInput) {
-  HvgEngine engine({.threads = 1});
+  HvgEngine engine(oneThread());
   const HvgResult r = engine.run(grid, input, afterChecks(0));
   EXPECT_TRUE(r.stats.stopped);
   EXPECT_TRUE(r.stats.returnedInput);
@@ -86,7 +94,7 @@ TEST_F(StopEngine, FiredAtOnceReturnsTheInput) {
 }
 
 TEST_F(StopEngine, NeverFiringGivesTheSameResult) {
-  HvgEngine engine({.threads = 1});
+  HvgEngine engine(oneThread());
   const HvgResult full = engine.run(grid, input);
   const HvgResult never = engine.run(grid, input, StopCondition{});
   EXPECT_FALSE(full.stats.stopped);
@@ -95,7 +103,7 @@ TEST_F(StopEngine, NeverFiringGivesTheSameResult) {
 
 // Stopped anywhere in the graph search, the result is valid and never longer than the input.
 TEST_F(StopEngine, StoppedAnywhereIsValidAndNeverLonger) {
-  HvgEngine engine({.threads = 1});
+  HvgEngine engine(oneThread());
   const HvgResult full = engine.run(grid, input);
   ASSERT_FALSE(full.stats.returnedInput);
   int stoppedRuns = 0;
@@ -115,7 +123,7 @@ TEST_F(StopEngine, StoppedAnywhereIsValidAndNeverLonger) {
 }
 
 TEST_F(StopEngine, HvgPlusStopsToo) {
-  HvgPlus plus({.threads = 1});
+  HvgPlus plus(oneThread());
   const HvgResult r = plus.run(grid, input, afterChecks(0));
   EXPECT_TRUE(r.stats.stopped);
   EXPECT_EQ(r.path, input);
