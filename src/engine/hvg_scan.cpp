@@ -171,7 +171,7 @@ std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& 
       scanInto(grid, origins[t].from, origins[t].dir, origins[t].stopAtFrom, stops[t]);
   };
   // Scans between two checks of the stop condition (one batch when it can never fire).
-  constexpr size_t kStopBatch = 16384;
+  constexpr size_t kStopBatch = 2048;
   const size_t batch = stop.never() ? std::max<size_t>(n, 1) : kStopBatch;
   for (size_t lo = 0; lo < n; lo += batch) {
     if (stop()) break;
