@@ -6,6 +6,8 @@ set(HVG_OMPL_SOURCES
     src/GridMap.cpp
     src/GridMotionValidator.cpp
     src/GridSetup.cpp
+    src/GridSupport.cpp
+    src/GridSupport.h
     src/GridValidityChecker.cpp
     src/HVGPathSimplifier.cpp)
 set(HVG_OMPL_HEADERS

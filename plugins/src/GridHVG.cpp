@@ -22,6 +22,8 @@
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"
 
+#include "GridSupport.h"
+
 namespace ompl
 {
     namespace geometric
@@ -174,7 +176,9 @@ namespace ompl
         }  // namespace
 
         GridHVG::GridHVG(const base::SpaceInformationPtr &si, base::GridMapPtr map)
-            : base::Planner(si, "GridHVG"), givenMap_(std::move(map))
+            : base::Planner(si, "GridHVG"),
+              givenMap_(std::move(map)),
+              engines_(std::make_shared<base::gridsupport::Engines>())
         {
             specs_.approximateSolutions = false;
             specs_.optimizingPaths = false;
@@ -208,13 +212,13 @@ namespace ompl
                 [this](const std::string &v)
                 {
                     unsigned long t = 0;
-                    if (!parseUnsigned(v, t) || t > base::GridMap::MAX_THREADS)
+                    if (!parseUnsigned(v, t) || !base::gridsupport::threadsInRange(t))
                         return false;
                     setThreads(static_cast<unsigned>(t));
                     return true;
                 },
-                [this] { return std::to_string(threads_); }, "0:1:64",
-                "an integer from 0 (one per hardware thread) to " + std::to_string(base::GridMap::MAX_THREADS)));
+                [this] { return std::to_string(threads_); }, "0:1:" + std::to_string(base::GridMap::MAX_THREADS),
+                "an integer from " + base::gridsupport::threadRange()));
             params().add(std::make_shared<CheckedParam>(
                 "post_process",
                 [this](const std::string &v)
@@ -260,15 +264,7 @@ namespace ompl
 
         void GridHVG::setThreads(unsigned threads)
         {
-            if (threads > base::GridMap::MAX_THREADS)
-                throw Exception("GridHVG: " + std::to_string(threads) +
-                                " threads requested; the range is 0 (one per hardware thread) to " +
-                                std::to_string(base::GridMap::MAX_THREADS));
-            if (threads != threads_)
-            {
-                engine_.reset();
-                plus_.reset();
-            }
+            engines_->setThreads("GridHVG", threads);
             threads_ = threads;
         }
 
@@ -293,7 +289,7 @@ namespace ompl
             if (!base::GridMap::isSupportedSpace(si_->getStateSpace().get()))
                 throw Exception("GridHVG: state space '" + si_->getStateSpace()->getName() +
                                 "' is neither RealVector (dimension >= 2) nor SE2");
-            const base::GridMapPtr map = base::GridMap::find(givenMap_, *si_);
+            const base::GridMapPtr map = base::gridsupport::findMap(givenMap_, *si_);
             if (!map)
                 throw Exception("GridHVG: no grid map: pass one to the constructor or use a GridValidityChecker");
             if (map != map_)
@@ -409,13 +405,9 @@ namespace ompl
             bool tautened = false;
             if (postProcess_ && !ptc)
             {
-                if (!engine_ && !hvgPlus_)
-                    engine_ = base::GridMap::makeEngine(threads_, true);
-                if (!plus_ && hvgPlus_)
-                    plus_ = base::GridMap::makeHvgPlus(threads_, true);
                 try
                 {
-                    hvg::HvgResult result = hvgPlus_ ? plus_->run(grid, gridPath) : engine_->run(grid, gridPath);
+                    hvg::HvgResult result = engines_->run(grid, gridPath, {}, hvgPlus_);
                     lastStats_ = result.stats;
                     if (result.path.size() >= 2)
                     {
@@ -434,14 +426,14 @@ namespace ompl
             // The solution, re-checked in the world frame (the ends are the exact start and goal).
             auto path = std::make_shared<PathGeometric>(si_, start, goal);
             std::vector<base::State *> removed;  // none: the path has no state between its ends yet
-            hvg::PathCheck check = map_->writeCellPath(*si_, *path, finalPath, removed);
+            hvg::PathCheck check = base::gridsupport::writeCellPath(*map_, *si_, *path, finalPath, removed);
             if (!check.valid() && tautened)
             {
                 OMPL_WARN(
                     "%s: the tautened path is invalid in the world frame (%s; cell units); returning the "
                     "grid path",
                     getName().c_str(), check.message.c_str());
-                check = map_->writeCellPath(*si_, *path, gridPath, removed);
+                check = base::gridsupport::writeCellPath(*map_, *si_, *path, gridPath, removed);
             }
             if (!check.valid())
             {

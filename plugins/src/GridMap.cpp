@@ -12,7 +12,7 @@
 #include <string>
 #include <utility>
 
-#include "hvg_ompl/GridValidityChecker.h"
+#include "GridSupport.h"
 
 namespace ompl
 {
@@ -259,100 +259,27 @@ namespace ompl
             return map;
         }
 
-        // ---- Shared by HVGPathSimplifier and GridHVG: writing cell paths, map, engine ----
-
-        void GridMap::interpolateOtherCoordinates(const StateSpace *space, geometric::PathGeometric &path) const
-        {
-            if (space->getType() != STATE_SPACE_REAL_VECTOR || space->getDimension() <= 2 || path.getStateCount() < 3)
-                return;
-            std::vector<State *> &states = path.getStates();
-            const std::size_t n = states.size();
-            std::vector<double> along(n, 0.0);
-            for (std::size_t i = 1; i < n; ++i)
-            {
-                const auto *a = states[i - 1]->as<RealVectorStateSpace::StateType>();
-                const auto *b = states[i]->as<RealVectorStateSpace::StateType>();
-                along[i] = along[i - 1] + std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]);
-            }
-            const auto *first = states.front()->as<RealVectorStateSpace::StateType>();
-            const auto *last = states.back()->as<RealVectorStateSpace::StateType>();
-            for (std::size_t i = 1; i + 1 < n; ++i)
-            {
-                const double f =
-                    along.back() > 0.0 ? along[i] / along.back() : static_cast<double>(i) / static_cast<double>(n - 1);
-                auto *s = states[i]->as<RealVectorStateSpace::StateType>();
-                for (unsigned k = 2; k < space->getDimension(); ++k)
-                    s->values[k] = first->values[k] + f * (last->values[k] - first->values[k]);
-            }
-        }
+        // ---- Deprecated forwarders to the plugin's private support (GridSupport.h).
 
         hvg::PathCheck GridMap::writeCellPath(const SpaceInformation &si, geometric::PathGeometric &path,
                                               const std::vector<hvg::Point> &cells, std::vector<State *> &removed) const
         {
-            if (path.getStateCount() < 2 || cells.size() < 2)
-                throw Exception("GridMap::writeCellPath: the path and the cell path need two points or more");
-            const StateSpace *space = si.getStateSpace().get();
-            std::vector<State *> &states = path.getStates();
-            std::vector<State *> written;
-            written.reserve(cells.size());
-            written.push_back(states.front());
-            for (std::size_t i = 1; i + 1 < cells.size(); ++i)
-            {
-                State *s = si.allocState();
-                si.copyState(s, states.front());  // defined coordinates beyond x and y, and yaw
-                setCellPoint(space, s, cells[i]);
-                written.push_back(s);
-            }
-            written.push_back(states.back());
-
-            std::vector<State *> old;
-            old.swap(states);
-            states = written;
-            interpolateOtherCoordinates(space, path);
-            assignYaw(space, path);
-            hvg::PathCheck check = hvg::validatePath(grid_, cellPath(path));
-            if (!check.valid())
-            {
-                for (std::size_t i = 1; i + 1 < written.size(); ++i)
-                    si.freeState(written[i]);
-                states.swap(old);
-                return check;
-            }
-            removed.insert(removed.end(), old.begin() + 1, old.end() - 1);
-            return check;
+            return gridsupport::writeCellPath(*this, si, path, cells, removed);
         }
 
         GridMapPtr GridMap::find(const GridMapPtr &given, const SpaceInformation &si)
         {
-            if (given)
-                return given;
-            auto checker = std::dynamic_pointer_cast<GridValidityChecker>(si.getStateValidityChecker());
-            return checker ? checker->getGridMap() : nullptr;
+            return gridsupport::findMap(given, si);
         }
-
-        namespace
-        {
-            hvg::HvgOptions engineOptions(const char *caller, unsigned threads, bool validateInput)
-            {
-                if (threads > GridMap::MAX_THREADS)
-                    throw Exception(std::string(caller) + ": " + std::to_string(threads) +
-                                    " threads requested; the range is 0 (one per hardware thread) to " +
-                                    std::to_string(GridMap::MAX_THREADS));
-                hvg::HvgOptions options;
-                options.threads = threads;
-                options.validateInput = validateInput;
-                return options;
-            }
-        }  // namespace
 
         std::unique_ptr<hvg::HvgEngine> GridMap::makeEngine(unsigned threads, bool validateInput)
         {
-            return std::make_unique<hvg::HvgEngine>(engineOptions("GridMap::makeEngine", threads, validateInput));
+            return gridsupport::makeEngine(threads, validateInput);
         }
 
         std::unique_ptr<hvg::HvgPlus> GridMap::makeHvgPlus(unsigned threads, bool validateInput)
         {
-            return std::make_unique<hvg::HvgPlus>(engineOptions("GridMap::makeHvgPlus", threads, validateInput));
+            return gridsupport::makeHvgPlus(threads, validateInput);
         }
     }  // namespace base
 }  // namespace ompl

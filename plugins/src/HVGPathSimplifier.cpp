@@ -12,6 +12,8 @@
 #include "hvg/geometry/length.h"
 #include "hvg/util/error.h"
 
+#include "GridSupport.h"
+
 namespace ompl
 {
     namespace geometric
@@ -24,23 +26,22 @@ namespace ompl
 
         HVGPathSimplifier::~HVGPathSimplifier() = default;
 
+        std::shared_ptr<base::gridsupport::Engines> HVGPathSimplifier::newEngines()
+        {
+            auto engines = std::make_shared<base::gridsupport::Engines>();
+            engines->validateInput = false;  // tauten() validates, with its own message
+            return engines;
+        }
+
         void HVGPathSimplifier::setThreads(unsigned threads)
         {
-            if (threads > base::GridMap::MAX_THREADS)
-                throw Exception("HVGPathSimplifier: " + std::to_string(threads) +
-                                " threads requested; the range is 0 (one per hardware thread) to " +
-                                std::to_string(base::GridMap::MAX_THREADS));
-            if (threads != threads_)
-            {
-                engine_.reset();
-                plus_.reset();
-            }
+            engines_->setThreads("HVGPathSimplifier", threads);
             threads_ = threads;
         }
 
         base::GridMapPtr HVGPathSimplifier::getGridMap() const
         {
-            return base::GridMap::find(map_, *si_);
+            return base::gridsupport::findMap(map_, *si_);
         }
 
         void HVGPathSimplifier::release(std::vector<base::State *> &states, bool free) const
@@ -54,7 +55,7 @@ namespace ompl
         bool HVGPathSimplifier::hvg(PathGeometric &path)
         {
             std::vector<base::State *> removed;
-            const bool changed = tauten(path, removed);
+            const bool changed = tauten(path, removed, false, {});
             release(removed, freeStates());
             return changed;
         }
@@ -62,12 +63,13 @@ namespace ompl
         bool HVGPathSimplifier::hvgPlus(PathGeometric &path)
         {
             std::vector<base::State *> removed;
-            const bool changed = tauten(path, removed, true);
+            const bool changed = tauten(path, removed, true, {});
             release(removed, freeStates());
             return changed;
         }
 
-        bool HVGPathSimplifier::tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus)
+        bool HVGPathSimplifier::tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus,
+                                       const hvg::StopCondition &stop)
         {
             const base::GridMapPtr map = getGridMap();
             if (!map)
@@ -101,14 +103,10 @@ namespace ompl
                 return false;
             }
 
-            if (!engine_ && !plus)
-                engine_ = base::GridMap::makeEngine(threads_, false);  // validated above, with the message
-            if (!plus_ && plus)
-                plus_ = base::GridMap::makeHvgPlus(threads_, false);  // validated above, with the message
             hvg::HvgResult result;
             try
             {
-                result = plus ? plus_->run(grid, input) : engine_->run(grid, input);
+                result = engines_->run(grid, input, stop, plus);
             }
             catch (const hvg::Error &e)
             {
@@ -119,7 +117,7 @@ namespace ompl
             if ((result.stats.returnedInput && !plus) || result.path.size() < 2 || result.path == input)
                 return false;
 
-            const hvg::PathCheck after = map->writeCellPath(*si_, path, result.path, removed);
+            const hvg::PathCheck after = base::gridsupport::writeCellPath(*map, *si_, path, result.path, removed);
             if (!after.valid())
             {
                 OMPL_WARN(
@@ -144,7 +142,7 @@ namespace ompl
             // Two candidates, on copies that own their states: the removed ones are always freed.
             std::vector<base::State *> removed;
             PathGeometric taut(path);
-            tauten(taut, removed);
+            tauten(taut, removed, false, {});
             release(removed, true);
             const hvg::HvgStats tautStats = lastStats_;
             const hvg::Path tautCells = map->cellPath(taut);
@@ -158,7 +156,7 @@ namespace ompl
             bool useShortcut = false;
             if (hvg::validatePath(map->getGrid(), shortcutCells).valid())
             {
-                tauten(shortcut, removed);
+                tauten(shortcut, removed, false, {});
                 release(removed, true);
                 shortcutCells = map->cellPath(shortcut);
                 useShortcut = hvg::isNotLonger(shortcutCells, tautCells);

@@ -16,6 +16,16 @@
 
 namespace ompl
 {
+    /// @cond IGNORE
+    namespace base
+    {
+        namespace gridsupport
+        {
+            struct Engines;
+        }
+    }  // namespace base
+    /// @endcond
+
     namespace geometric
     {
         /// @cond IGNORE
@@ -169,8 +179,7 @@ namespace ompl
             std::unique_ptr<hvg::GridSearch> searcher_;
             const hvg::Grid *searcherGrid_{nullptr};
             std::uint64_t searcherRevision_{0};
-            std::unique_ptr<hvg::HvgEngine> engine_;
-            std::unique_ptr<hvg::HvgPlus> plus_;
+            std::shared_ptr<base::gridsupport::Engines> engines_;
 
             std::vector<base::State *> solution_;
             double lastGridLength_{0.0};

@@ -191,47 +191,38 @@ namespace ompl
             GridMapPtr inflated(double radius,
                                 hvg::InflateBorder border = hvg::InflateBorder::kOutsideIsObstacle) const;
 
-            // ---- Shared by HVGPathSimplifier and GridHVG: writing cell paths, map, engine ----
+            /** \brief The largest thread count the plugin's classes accept (0 means one per hardware
+                thread): GridHVG::setThreads(), HVGPathSimplifier::setThreads(). */
+            static constexpr unsigned MAX_THREADS = 1024;
+
+            // ---- Plumbing of HVGPathSimplifier and GridHVG, kept for programs written against
+            // earlier versions; the plugin itself no longer calls these.
 
             /** \brief Writes the cell path \e cells into \e path, whose first and last state objects are
-                kept (cells.front() and cells.back() must be their points): the states between them
-                are replaced by new ones, allocated through \e si, at cells[1 .. n-2].
-
-                Each new state starts as a copy of the first one; then its x and y are set
-                (setCellPoint), the coordinates of a RealVectorStateSpace beyond the first two are
-                interpolated linearly from the first state's to the last state's by x-y arc length
-                along the new path, and the yaw of SE2 states follows getYawMode() (assignYaw).
-
-                The written path is read back through cellPoint() and checked with
-                hvg::validatePath. If the conversion to the world frame made it invalid, the new
-                states are freed, \e path is left as it was, and the failed check is returned.
-                Otherwise the replaced states are appended to \e removed: the caller frees them, or
-                not (PathSimplifier::freeStates()). */
+                kept (cells.front() and cells.back() must be their points), and re-checks it in the
+                world frame: on failure \e path is left as it was and the failed check is returned,
+                else the replaced states are appended to \e removed (docs/ompl.md, "HVGPathSimplifier").
+                \deprecated Plumbing of HVGPathSimplifier and GridHVG; call HVGPathSimplifier::hvg(). */
             hvg::PathCheck writeCellPath(const SpaceInformation &si, geometric::PathGeometric &path,
                                          const std::vector<hvg::Point> &cells, std::vector<State *> &removed) const;
 
             /** \brief \e given if not null, else the map of the GridValidityChecker of \e si (null if
-                it has none). */
+                it has none).
+                \deprecated Plumbing; HVGPathSimplifier::getGridMap() says which map hvg() uses. */
             static GridMapPtr find(const GridMapPtr &given, const SpaceInformation &si);
 
-            /** \brief The largest thread count the plugin's classes accept (0 means one per hardware
-                thread). */
-            static constexpr unsigned MAX_THREADS = 1024;
-
             /** \brief An HVG engine with \e threads workers (0 = one per hardware thread); with
-                \e validateInput false, the caller has validated the paths (and reported why not).
-                Throws ompl::Exception if threads > MAX_THREADS. */
+                \e validateInput false, the caller has validated the paths. Throws ompl::Exception if
+                threads > MAX_THREADS.
+                \deprecated Plumbing; construct an hvg::HvgEngine. */
             static std::unique_ptr<hvg::HvgEngine> makeEngine(unsigned threads, bool validateInput);
 
             /** \brief As makeEngine(), an hvg::HvgPlus (HVG, then ANYA) whose HVG engine has the
-                same options. Throws ompl::Exception if threads > MAX_THREADS. */
+                same options. Throws ompl::Exception if threads > MAX_THREADS.
+                \deprecated Plumbing; construct an hvg::HvgPlus. */
             static std::unique_ptr<hvg::HvgPlus> makeHvgPlus(unsigned threads, bool validateInput);
 
         private:
-            /** Linear interpolation, by x-y arc length, of the coordinates beyond x and y of the
-                states strictly between the first and the last (RealVectorStateSpace(n > 2) only). */
-            void interpolateOtherCoordinates(const StateSpace *space, geometric::PathGeometric &path) const;
-
             double toWorldCoordinate(double c, double origin) const;
             double toCellCoordinate(double w, double origin) const;
 

@@ -14,6 +14,16 @@
 
 namespace ompl
 {
+    /// @cond IGNORE
+    namespace base
+    {
+        namespace gridsupport
+        {
+            struct Engines;
+        }
+    }  // namespace base
+    /// @endcond
+
     namespace geometric
     {
         /// @cond IGNORE
@@ -50,6 +60,12 @@ namespace ompl
                               const base::OptimizationObjectivePtr &obj = nullptr);
 
             ~HVGPathSimplifier() override;
+
+            /** \brief Not copyable (a simplifier owns its engines and their threads). */
+            HVGPathSimplifier(const HVGPathSimplifier &) = delete;
+
+            /** \brief Not copyable. */
+            HVGPathSimplifier &operator=(const HVGPathSimplifier &) = delete;
 
             /** \brief Tautens \e path in place. The result is valid, and in the x-y plane never longer
                 than the shortest path homotopic to the input; it may be shorter than that, in
@@ -126,16 +142,19 @@ namespace ompl
 
         private:
             /** hvg() (or hvgPlus() if \e plus) without freeing: the replaced states are appended
-                to \e removed. */
-            bool tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus = false);
+                to \e removed. The engine gives up soon after \e stop fires. */
+            bool tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus,
+                        const hvg::StopCondition &stop);
 
             /** Frees \e states if \e free, and empties the list either way. */
             void release(std::vector<base::State *> &states, bool free) const;
 
+            /** The engines of a simplifier (input validated by the caller). */
+            static std::shared_ptr<base::gridsupport::Engines> newEngines();
+
             base::GridMapPtr map_;
             unsigned threads_{1};
-            std::unique_ptr<hvg::HvgEngine> engine_;
-            std::unique_ptr<hvg::HvgPlus> plus_;
+            std::shared_ptr<base::gridsupport::Engines> engines_{newEngines()};
             hvg::HvgStats lastStats_;
         };
 
