@@ -54,7 +54,7 @@ add_subdirectory(exact)
 add_subdirectory(property)
 
 if(HVG_BUILD_OMPL)
-  foreach(t grid_hvg_planner_test grid_validity_test hvg_path_simplifier_test)
+  foreach(t grid_hvg_planner_test grid_validity_test hvg_path_simplifier_test robot_frames_test)
     hvg_add_test(${t} LABEL plugins SOURCES plugins/${t}.cpp LIBS hvg::ompl)
   endforeach()
   hvg_add_test(robot_map_test LABEL plugins SOURCES plugins/robot_map_test.cpp

@@ -5,6 +5,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
+#include <ompl/util/String.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +29,32 @@ namespace ompl
                 throw Exception("GridMap: the origin must be finite");
             if (grid_.empty())
                 throw Exception("GridMap: the grid is empty");
+            snapTolerance_ = frameTolerance(grid_.width(), grid_.height(), originX, originY, resolution);
+            if (!(snapTolerance_ <= MAX_FRAME_TOLERANCE))
+                throw Exception(
+                    "GridMap: the frame is too far from the world origin for its resolution: at " +
+                    ompl::toString(farthestCoordinate(grid_.width(), grid_.height(), originX, originY, resolution)) +
+                    " m, doubles are " + ompl::toString(snapTolerance_) + " cells of " + ompl::toString(resolution) +
+                    " m apart (at most " + ompl::toString(MAX_FRAME_TOLERANCE) +
+                    " allowed); move the origin nearer to the map or use coarser cells");
+        }
+
+        double GridMap::farthestCoordinate(int width, int height, double originX, double originY, double resolution)
+        {
+            const double x1 = originX + width * resolution;
+            const double y1 = originY + height * resolution;
+            return std::max({std::fabs(originX), std::fabs(originY), std::fabs(x1), std::fabs(y1)});
+        }
+
+        double GridMap::frameTolerance(int width, int height, double originX, double originY, double resolution)
+        {
+            // The conversions' rounding, in cells: the spacing of doubles at the farthest world
+            // coordinate, plus the division's relative error at the farthest cell coordinate.
+            const double far = farthestCoordinate(width, height, originX, originY, resolution);
+            const double spacing = std::nextafter(far, std::numeric_limits<double>::infinity()) - far;
+            const double cells = std::max(width, height);
+            const double rounding = spacing / resolution + cells * std::numeric_limits<double>::epsilon();
+            return std::max(MIN_SNAP_TOLERANCE, 4.0 * rounding);
         }
 
         void GridMap::setSnapTolerance(double tolerance)

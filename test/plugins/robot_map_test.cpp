@@ -36,6 +36,7 @@
 #include "hvg_ompl/GridValidityChecker.h"
 #include "hvg_ompl/HVGPathSimplifier.h"
 #include "support/clearance.h"
+#include "support/ompl_query.h"
 #include "support/test_support.h"
 
 namespace ob = ompl::base;
@@ -145,14 +146,7 @@ TEST_F(RobotMap, RosMapPlacesKnownCellsAtKnownWorldPoints) {
   EXPECT_THROW(ob::GridMap::fromRosMap((dir_ / "rot.yaml").string()), hvg::ParseError);
 }
 
-void setStartGoal(const ob::GridMapPtr& map, og::SimpleSetup& ss, hvg::Point s, hvg::Point g) {
-  ob::ScopedState<> start(ss.getStateSpace());
-  ob::ScopedState<> goal(ss.getStateSpace());
-  map->setCellPoint(ss.getStateSpace().get(), start.get(), s);
-  map->setCellPoint(ss.getStateSpace().get(), goal.get(), g);
-  ss.clear();
-  ss.setStartAndGoalStates(start, goal);
-}
+using hvg::test::setStartGoal;
 
 TEST_F(RobotMap, EditsAreSeenByTheCheckersAndThePlanners) {
   auto map = std::make_shared<ob::GridMap>(hvg::Grid(20, 20), 10.0, 20.0, 0.5);

@@ -40,8 +40,10 @@ namespace ompl
             States are read from a RealVectorStateSpace (its first two coordinates) or an
             SE2StateSpace (x and y; the yaw does not matter to the grid). All geometric decisions
             are taken in cell units with hvg's exact predicates. The only rounding is in the map
-            from the world to cell units: c = (w - x0) / r in double precision, then snapped to the
-            nearest integer when it lies within getSnapTolerance() cells of it. Every class of the
+            from the world to cell units, relative to the origin: c = (w - x0) / r in double
+            precision, then snapped to the nearest integer when it lies within getSnapTolerance()
+            cells of it (by default frameTolerance(), which grows with the map's distance from the
+            world origin, so that UTM-like frames work as well as frames at 0). Every class of the
             plugin reads states through toCell(), so they all see the same geometry. The snap
             makes lattice vertices (the corners that tautened paths wrap around) survive the
             round trip cell -> world -> cell exactly, whatever the resolution; without it, a corner
@@ -61,7 +63,9 @@ namespace ompl
 
             /** \brief A grid whose lower-left corner is at (originX, originY) in the world, with
                 cells resolution metres wide. Throws ompl::Exception if resolution is not a
-                positive finite number or an origin coordinate is not finite. */
+                positive finite number, an origin coordinate is not finite, or the frame is so far
+                from the world origin that frameTolerance() exceeds MAX_FRAME_TOLERANCE (0.001 m
+                cells beyond about 2e9 m, 0.05 m cells beyond about 7e10 m). */
             GridMap(hvg::Grid grid, double originX = 0.0, double originY = 0.0, double resolution = 1.0);
 
             /** \brief The occupancy grid (cell units). */
@@ -88,8 +92,8 @@ namespace ompl
                 return resolution_;
             }
 
-            /** \brief Cell coordinates within this distance of an integer are snapped to it
-                (default 1e-9 cells; 0 disables snapping). */
+            /** \brief Cell coordinates within this distance of an integer are snapped to it. The
+                default is frameTolerance() of the map's frame; 0 disables snapping. */
             double getSnapTolerance() const
             {
                 return snapTolerance_;
@@ -97,6 +101,25 @@ namespace ompl
 
             /** \brief Throws ompl::Exception unless 0 <= tolerance < 0.5. */
             void setSnapTolerance(double tolerance);
+
+            /** \brief The smallest default snap tolerance, in cells (frames near the world origin). */
+            static constexpr double MIN_SNAP_TOLERANCE = 1e-9;
+
+            /** \brief The largest frameTolerance() the constructor accepts, in cells: beyond it the
+                world's doubles no longer resolve a thousandth of a cell. */
+            static constexpr double MAX_FRAME_TOLERANCE = 1e-3;
+
+            /** \brief The default snap tolerance of a width x height grid at (originX, originY) with
+                \e resolution metres per cell: four times the rounding of the world <-> cell
+                conversion, in cells (the spacing of doubles at the farthest coordinate of the map,
+                divided by the resolution, plus the division's relative error, 2^-52, times the
+                longer side in cells), and at least MIN_SNAP_TOLERANCE. 1e-9 near the origin;
+                7.5e-8 at 5e6 m with 0.05 m cells; 7.5e-6 at 1e7 m with 0.001 m cells. */
+            static double frameTolerance(int width, int height, double originX, double originY, double resolution);
+
+            /** \brief The largest absolute world coordinate (metres) of a width x height grid's
+                corners at (originX, originY) with \e resolution metres per cell. */
+            static double farthestCoordinate(int width, int height, double originX, double originY, double resolution);
 
             /** \brief How new SE2 states get their yaw. */
             YawMode getYawMode() const
@@ -230,7 +253,7 @@ namespace ompl
             double originX_;
             double originY_;
             double resolution_;
-            double snapTolerance_{1e-9};
+            double snapTolerance_{MIN_SNAP_TOLERANCE};
             YawMode yawMode_{YAW_INTERPOLATE};
         };
     }  // namespace base
