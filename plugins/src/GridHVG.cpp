@@ -286,9 +286,9 @@ namespace ompl
         void GridHVG::setup()
         {
             Planner::setup();
-            if (!base::GridMap::isSupportedSpace(si_->getStateSpace().get()))
-                throw Exception("GridHVG: state space '" + si_->getStateSpace()->getName() +
-                                "' is neither RealVector (dimension >= 2) nor SE2");
+            const std::string why = base::GridMap::whyUnsupported(si_->getStateSpace().get());
+            if (!why.empty())
+                throw Exception("GridHVG: " + why);
             const base::GridMapPtr map = base::gridsupport::findMap(givenMap_, *si_);
             if (!map)
                 throw Exception("GridHVG: no grid map: pass one to the constructor or use a GridValidityChecker");

@@ -99,13 +99,136 @@ namespace ompl
             y = toWorldCoordinate(p.y, originY_);
         }
 
-        bool GridMap::isSupportedSpace(const StateSpace *space)
+        namespace
+        {
+            // Probe motions inside the space's x-y bounds (a unit square if they are empty): from
+            // the centre sideways, straight ahead turning nearly round, and backwards at an angle.
+            struct Probe
+            {
+                double x0, y0, yaw0, x1, y1, yaw1;
+            };
+
+            std::vector<Probe> probes(const RealVectorBounds &bounds)
+            {
+                double cx = 0.0;
+                double cy = 0.0;
+                double h = 1.0;
+                if (bounds.low.size() >= 2 && bounds.high.size() >= 2)
+                {
+                    const double w = bounds.high[0] - bounds.low[0];
+                    const double d = bounds.high[1] - bounds.low[1];
+                    if (std::isfinite(w) && std::isfinite(d) && w > 0.0 && d > 0.0)
+                    {
+                        cx = bounds.low[0] + w / 2;
+                        cy = bounds.low[1] + d / 2;
+                        h = std::min(w, d) / 4;
+                    }
+                }
+                return {{cx, cy, 0.0, cx, cy + h, 0.0},
+                        {cx, cy, 0.0, cx + h, cy, 3.0},
+                        {cx, cy, 0.5, cx - h, cy + h / 2, 1.5}};
+            }
+
+            // "" if the space's own interpolate() follows the straight x-y segment and its
+            // distance() is that of Base (the class whose interpolation is straight) on every probe,
+            // else which of the two differs. Base::interpolate is called without virtual dispatch.
+            template <class Base, class Set, class XY>
+            std::string curvedMotions(const Base *space, const char *baseName, const RealVectorBounds &bounds, Set set,
+                                      XY xy)
+            {
+                State *a = space->allocState();
+                State *b = space->allocState();
+                State *own = space->allocState();
+                State *straight = space->allocState();
+                std::string why;
+                for (const Probe &p : probes(bounds))
+                {
+                    set(a, p.x0, p.y0, p.yaw0);
+                    set(b, p.x1, p.y1, p.yaw1);
+                    const double scale = std::hypot(p.x1 - p.x0, p.y1 - p.y0) + std::fabs(p.x0) + std::fabs(p.y0);
+                    const double d = space->distance(a, b);
+                    const double base = space->Base::distance(a, b);
+                    if (!(std::fabs(d - base) <= 1e-9 * std::max(1.0, std::fabs(base))))
+                        why = std::string("its distance() is not its base class ") + baseName + "'s";
+                    for (const double t : {0.25, 0.5, 0.75})
+                    {
+                        space->interpolate(a, b, t, own);
+                        space->Base::interpolate(a, b, t, straight);
+                        const auto [ox, oy] = xy(own);
+                        const auto [sx, sy] = xy(straight);
+                        if (!(std::hypot(ox - sx, oy - sy) <= 1e-9 * scale))
+                            why = "its interpolate() leaves the straight x-y segment between two states";
+                    }
+                }
+                for (State *s : {a, b, own, straight})
+                    space->freeState(s);
+                return why;
+            }
+        }  // namespace
+
+        std::string GridMap::whyUnsupported(const StateSpace *space)
         {
             if (space == nullptr)
-                return false;
-            if (space->getType() == STATE_SPACE_SE2)
+                return "there is no state space";
+            const std::string name = "state space '" + space->getName() + "'";
+            std::string curved;
+            if (const auto *se2 = dynamic_cast<const SE2StateSpace *>(space))
+            {
+                curved = curvedMotions<SE2StateSpace>(
+                    se2, "SE2StateSpace", se2->getBounds(),
+                    [](State *s, double x, double y, double yaw)
+                    {
+                        s->as<SE2StateSpace::StateType>()->setXY(x, y);
+                        s->as<SE2StateSpace::StateType>()->setYaw(yaw);
+                    },
+                    [](const State *s)
+                    {
+                        const auto *q = s->as<SE2StateSpace::StateType>();
+                        return std::pair<double, double>(q->getX(), q->getY());
+                    });
+            }
+            else if (const auto *rv = dynamic_cast<const RealVectorStateSpace *>(space);
+                     rv != nullptr && rv->getDimension() >= 2)
+            {
+                curved = curvedMotions<RealVectorStateSpace>(
+                    rv, "RealVectorStateSpace", rv->getBounds(),
+                    [rv](State *s, double x, double y, double)
+                    {
+                        auto *q = s->as<RealVectorStateSpace::StateType>();
+                        for (unsigned k = 0; k < rv->getDimension(); ++k)
+                            q->values[k] = 0.0;
+                        q->values[0] = x;
+                        q->values[1] = y;
+                    },
+                    [](const State *s)
+                    {
+                        const auto *q = s->as<RealVectorStateSpace::StateType>();
+                        return std::pair<double, double>(q->values[0], q->values[1]);
+                    });
+            }
+            else
+                return name + " is neither RealVector (dimension >= 2) nor SE2";
+            if (curved.empty())
+                return "";
+            return name + " is car-like: " + curved +
+                   " (as Dubins and Reeds-Shepp spaces do). The grid's motion validator, hvg() and GridHVG "
+                   "check and write straight segments, which such a robot cannot drive. Plan in an "
+                   "SE2StateSpace or RealVectorStateSpace(2) for a holonomic robot (og::HVGPathSimplifier "
+                   "tautens holonomic paths); a car needs its own steering: a GridValidityChecker with OMPL's "
+                   "DubinsMotionValidator or ReedsSheppMotionValidator checks states along its curves";
+        }
+
+        bool GridMap::isSupportedSpace(const StateSpace *space)
+        {
+            return whyUnsupported(space).empty();
+        }
+
+        bool GridMap::readsPoints(const StateSpace *space)
+        {
+            if (dynamic_cast<const SE2StateSpace *>(space) != nullptr)
                 return true;
-            return space->getType() == STATE_SPACE_REAL_VECTOR && space->getDimension() >= 2;
+            const auto *rv = dynamic_cast<const RealVectorStateSpace *>(space);
+            return rv != nullptr && rv->getDimension() >= 2;
         }
 
         hvg::Point GridMap::cellPoint(const StateSpace *space, const State *state) const

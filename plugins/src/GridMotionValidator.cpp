@@ -4,6 +4,7 @@
 #include <ompl/util/Exception.h>
 
 #include <cmath>
+#include <string>
 
 #include "hvg/domain/line_of_sight.h"
 
@@ -16,9 +17,9 @@ namespace ompl
         {
             if (!map_)
                 throw Exception("GridMotionValidator: the grid map is null");
-            if (!GridMap::isSupportedSpace(space_))
-                throw Exception("GridMotionValidator: state space '" + space_->getName() +
-                                "' is neither RealVector (dimension >= 2) nor SE2");
+            const std::string why = GridMap::whyUnsupported(space_);
+            if (!why.empty())
+                throw Exception("GridMotionValidator: " + why);
         }
 
         void GridMotionValidator::setTolerance(double tolerance)

@@ -28,9 +28,8 @@ namespace ompl
         {
             if (!map_)
                 throw Exception("GridValidityChecker: the grid map is null");
-            if (!GridMap::isSupportedSpace(space_))
-                throw Exception("GridValidityChecker: state space '" + space_->getName() +
-                                "' is neither RealVector (dimension >= 2) nor SE2");
+            if (!GridMap::readsPoints(space_))
+                throw Exception("GridValidityChecker: " + GridMap::whyUnsupported(space_));
             specs_.clearanceComputationType = StateValidityCheckerSpecs::EXACT;
         }
 

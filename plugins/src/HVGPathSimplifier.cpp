@@ -80,14 +80,15 @@ namespace ompl
                 return false;
             }
             const base::StateSpace *space = si_->getStateSpace().get();
-            if (!base::GridMap::isSupportedSpace(space))
+            if (!base::GridMap::readsPoints(space))
             {
-                OMPL_WARN(
-                    "HVGPathSimplifier: state space '%s' is neither RealVector (dimension >= 2) nor SE2; "
-                    "the path is left as it is",
-                    space->getName().c_str());
+                OMPL_WARN("HVGPathSimplifier: %s; the path is left as it is",
+                          base::GridMap::whyUnsupported(space).c_str());
                 return false;
             }
+            const std::string why = base::GridMap::whyUnsupported(space);
+            if (!why.empty())
+                throw Exception("HVGPathSimplifier: " + why);
             if (path.getStateCount() < 2)
                 return false;
 

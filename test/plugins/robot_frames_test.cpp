@@ -22,6 +22,7 @@
 #include "hvg_ompl/GridHVG.h"
 #include "hvg_ompl/GridMap.h"
 #include "hvg_ompl/GridSetup.h"
+#include "hvg_ompl/GridValidityChecker.h"
 #include "hvg_ompl/HVGPathSimplifier.h"
 #include "support/ompl_query.h"
 #include "support/test_support.h"
@@ -119,6 +120,77 @@ TEST(FarFrames, ToleranceFollowsTheFrame) {
     EXPECT_NE(std::string(e.what()).find("too far from the world origin"), std::string::npos)
         << e.what();
   }
+}
+
+// An SE2 space with SE2's motions but its own metric (yaw counts as much as position).
+class YawHeavySpace : public ob::SE2StateSpace {
+ public:
+  double distance(const ob::State* a, const ob::State* b) const override {
+    return 2.0 * ob::SE2StateSpace::distance(a, b);
+  }
+};
+
+// An SE2 space that adds nothing: its motions are SE2's.
+class PlainSubclass : public ob::SE2StateSpace {};
+
+template <class F>
+std::string refusal(F call) {
+  try {
+    call();
+  } catch (const ompl::Exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CarLikeSpaces, AreRefusedSayingWhyAndWhatToUse) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  auto map = std::make_shared<ob::GridMap>(hvg::gridFromRows({"......", "..@@..", "......"}), 2.0,
+                                           3.0, 0.5);
+  const std::vector<std::shared_ptr<ob::SE2StateSpace>> cars = {
+      std::make_shared<ob::DubinsStateSpace>(1.0),
+      std::make_shared<ob::DubinsStateSpace>(0.2, true),
+      std::make_shared<ob::ReedsSheppStateSpace>(0.5), std::make_shared<YawHeavySpace>()};
+  for (const auto& space : cars) {
+    space->setBounds(map->makeSE2StateSpace()->as<ob::SE2StateSpace>()->getBounds());
+    SCOPED_TRACE(space->getName());
+    const std::string why = ob::GridMap::whyUnsupported(space.get());
+    EXPECT_FALSE(ob::GridMap::isSupportedSpace(space.get()));
+    EXPECT_NE(why.find("car-like"), std::string::npos) << why;
+    EXPECT_NE(why.find("HVGPathSimplifier"), std::string::npos) << why;
+    EXPECT_NE(why.find("MotionValidator"), std::string::npos) << why;
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    const std::string motion = refusal([&] { ob::setGridValidity(si, map); });
+    EXPECT_EQ(motion, "GridMotionValidator: " + why);
+    // Points are points: the validity checker is fine, and what comes after it refuses.
+    si->setStateValidityChecker(std::make_shared<ob::GridValidityChecker>(si, map));
+    si->setup();
+    og::GridHVG planner(si);
+    EXPECT_EQ(refusal([&] { planner.setup(); }), "GridHVG: " + why);
+    og::PathGeometric path(si);
+    ob::ScopedState<ob::SE2StateSpace> a(space), b(space);
+    a->setXY(2.25, 3.25), b->setXY(4.75, 4.25);
+    path.append(a.get());
+    path.append(b.get());
+    og::HVGPathSimplifier simplifier(si);
+    EXPECT_EQ(refusal([&] { simplifier.hvg(path); }), "HVGPathSimplifier: " + why);
+  }
+  EXPECT_NE(ob::GridMap::whyUnsupported(cars.front().get()).find("interpolate()"),
+            std::string::npos);
+  EXPECT_NE(ob::GridMap::whyUnsupported(cars.back().get()).find("distance()"), std::string::npos);
+
+  // Spaces whose motions are straight segments are supported, with or without bounds.
+  const std::vector<ob::StateSpacePtr> straight = {
+      std::make_shared<ob::SE2StateSpace>(), std::make_shared<PlainSubclass>(),
+      std::make_shared<ob::RealVectorStateSpace>(3), map->makeRealVectorStateSpace(),
+      map->makeSE2StateSpace()};
+  for (const ob::StateSpacePtr& space : straight) {
+    EXPECT_EQ(ob::GridMap::whyUnsupported(space.get()), "") << space->getName();
+    EXPECT_TRUE(ob::GridMap::isSupportedSpace(space.get()));
+  }
+  auto rv1 = std::make_shared<ob::RealVectorStateSpace>(1);
+  EXPECT_FALSE(ob::GridMap::readsPoints(rv1.get()));
+  EXPECT_NE(ob::GridMap::whyUnsupported(rv1.get()).find("neither RealVector"), std::string::npos);
 }
 
 }  // namespace

@@ -78,7 +78,8 @@ namespace ompl
             void clear() override;
 
             /** \brief Finds the grid map; throws ompl::Exception if there is none or the state
-                space is not supported. */
+                space is not supported (GridMap::whyUnsupported(): car-like spaces are refused, since
+                GridHVG's paths are straight segments). */
             void setup() override;
 
             /** \brief The vertices and edges of the last solution. */

@@ -154,8 +154,22 @@ namespace ompl
                 PathGeometric::length(), it ignores the yaw of SE2 states. */
             double planarLength(const geometric::PathGeometric &path) const;
 
-            /** \brief True if \e space is one this class reads states from. */
+            /** \brief True if every class of the plugin works on \e space: a RealVectorStateSpace
+                (dimension >= 2) or an SE2StateSpace whose motions are the straight x-y segments
+                between states (whyUnsupported() is empty). */
             static bool isSupportedSpace(const StateSpace *space);
+
+            /** \brief "" if isSupportedSpace(space), else why not and what to use instead: the
+                space is neither RealVector (dimension >= 2) nor SE2, or it is car-like (Dubins,
+                Reeds-Shepp, or any subclass whose interpolate() leaves the straight x-y segment, or
+                whose distance() is not its base class's, on probe motions inside its bounds). The
+                classes that check or write motions throw ompl::Exception with this text. */
+            static std::string whyUnsupported(const StateSpace *space);
+
+            /** \brief True if this class reads x-y points from the states of \e space (RealVector of
+                dimension >= 2, or any SE2StateSpace, car-like ones included): what
+                GridValidityChecker needs, since a state's validity is its point's. */
+            static bool readsPoints(const StateSpace *space);
 
             /** \brief A RealVectorStateSpace(2) whose bounds are the map's extent. */
             StateSpacePtr makeRealVectorStateSpace() const;

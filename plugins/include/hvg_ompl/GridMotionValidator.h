@@ -33,8 +33,9 @@ namespace ompl
         class GridMotionValidator : public MotionValidator
         {
         public:
-            /** \brief Throws ompl::Exception if the space of \e si is not supported by GridMap or
-                \e map is null. */
+            /** \brief Throws ompl::Exception if \e map is null or the space of \e si is not
+                supported (GridMap::whyUnsupported(), whose text the exception carries): a car-like
+                space's motions are curves, not the segments this class checks. */
             GridMotionValidator(const SpaceInformationPtr &si, GridMapPtr map);
 
             /** \brief True iff both ends lie in the closure of a free cell and the segment between

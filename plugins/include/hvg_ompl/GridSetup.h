@@ -12,7 +12,9 @@ namespace ompl
     namespace base
     {
         /** \brief Installs a GridValidityChecker and a GridMotionValidator for \e map on \e si, so
-            that every planner using \e si plans exactly on the grid. */
+            that every planner using \e si plans exactly on the grid. Throws ompl::Exception (the
+            text of GridMap::whyUnsupported()) for a space the plugin does not support, car-like
+            spaces (Dubins, Reeds-Shepp) included. */
         void setGridValidity(const SpaceInformationPtr &si, const GridMapPtr &map);
     }  // namespace base
 

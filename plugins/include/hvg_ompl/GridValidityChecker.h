@@ -25,7 +25,9 @@ namespace ompl
         {
         public:
             /** \brief Throws ompl::Exception if the space of \e si is neither RealVector (dimension
-                >= 2) nor SE2, or if \e map is null. */
+                >= 2) nor SE2 (GridMap::readsPoints()), or if \e map is null. Car-like SE2 spaces
+                (Dubins, Reeds-Shepp) are accepted: a state's validity is its point's; their motions
+                need a motion validator that follows their curves (not GridMotionValidator). */
             GridValidityChecker(const SpaceInformationPtr &si, GridMapPtr map);
 
             /** \brief True iff the state's point is finite and in the closure of a free cell. */

@@ -82,7 +82,9 @@ namespace ompl
                 rules, or no grid is known, the path is left untouched, an OMPL_WARN says why
                 (positions in cell units), and false is returned. The written path is re-checked
                 after its conversion to the world frame; should rounding ever make it invalid, the
-                input is kept (with a warning). */
+                input is kept (with a warning). Throws ompl::Exception for a car-like space
+                (GridMap::whyUnsupported()): its states are joined by curves, not the segments HVG
+                writes. */
             bool hvg(PathGeometric &path);
 
             /** \brief As hvg(), with hvg::HvgPlus: after HVG, an exact any-angle search (ANYA)
