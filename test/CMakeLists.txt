@@ -54,7 +54,8 @@ add_subdirectory(exact)
 add_subdirectory(property)
 
 if(HVG_BUILD_OMPL)
-  foreach(t grid_hvg_planner_test grid_validity_test hvg_path_simplifier_test robot_frames_test)
+  foreach(t grid_hvg_planner_test grid_validity_test hvg_path_simplifier_test robot_frames_test
+          time_limit_test)
     hvg_add_test(${t} LABEL plugins SOURCES plugins/${t}.cpp LIBS hvg::ompl)
   endforeach()
   hvg_add_test(robot_map_test LABEL plugins SOURCES plugins/robot_map_test.cpp

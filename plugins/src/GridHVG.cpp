@@ -39,7 +39,7 @@ namespace ompl
 
             // The corners of the free cells whose closure holds p, each joined to p by a valid
             // segment (it lies in a free cell): p itself if it is one, then non-pinch corners, nearest first.
-            std::vector<Candidate> latticeCandidates(const hvg::Grid &grid, const hvg::Point &p)
+            std::vector<hvg::Vertex> latticeCandidates(const hvg::Grid &grid, const hvg::Point &p)
             {
                 if (!grid.inFreeClosure(p))  // also rules out NaN and far-away points
                     return {};
@@ -77,7 +77,11 @@ namespace ompl
                                          return a.distance < b.distance;
                                      return a.vertex < b.vertex;
                                  });
-                return candidates;
+                std::vector<hvg::Vertex> vertices;
+                vertices.reserve(candidates.size());
+                for (const Candidate &c : candidates)
+                    vertices.push_back(c.vertex);
+                return vertices;
             }
 
             // start, the search's lattice path, goal (without repeating a lattice end).
@@ -281,6 +285,8 @@ namespace ompl
             freeSolution();
             lastGridLength_ = 0.0;
             lastStats_ = hvg::HvgStats();
+            lastTautened_ = false;
+            lastStoppedEarly_ = false;
         }
 
         void GridHVG::setup()
@@ -301,6 +307,9 @@ namespace ompl
         {
             checkValidity();
             freeSolution();
+            lastTautened_ = false;
+            lastStoppedEarly_ = false;
+            lastStats_ = hvg::HvgStats();
             pis_.restart();
             const base::State *start = pis_.nextStart();
             if (start == nullptr)
@@ -327,49 +336,71 @@ namespace ompl
             };
             const hvg::Point s = map_->cellPoint(space, start);
             const hvg::Point g = map_->cellPoint(space, goal);
-            const std::vector<Candidate> startCandidates = latticeCandidates(grid, s);
-            const std::vector<Candidate> goalCandidates = latticeCandidates(grid, g);
-            if (startCandidates.empty())
+            const std::vector<hvg::Vertex> startVertices = latticeCandidates(grid, s);
+            const std::vector<hvg::Vertex> goalVertices = latticeCandidates(grid, g);
+            if (startVertices.empty())
             {
                 OMPL_ERROR("%s: the start, at (%g, %g) in cell units (%s), touches no free cell of the grid",
                            getName().c_str(), s.x, s.y, worldText(start).c_str());
                 return base::PlannerStatus::INVALID_START;
             }
-            if (goalCandidates.empty())
+            if (goalVertices.empty())
             {
                 OMPL_ERROR("%s: the goal, at (%g, %g) in cell units (%s), touches no free cell of the grid",
                            getName().c_str(), g.x, g.y, worldText(goal).c_str());
                 return base::PlannerStatus::INVALID_GOAL;
             }
-            if (ptc)
-                return base::PlannerStatus::TIMEOUT;
 
-            // Phase 1: the grid search (not interruptible). All the corners of one free cell are
-            // mutually reachable, so the first candidates decide whether a path exists; later ones
-            // only matter if joining at a pinch corner bends the path from one wedge into the other.
-            // The search keeps tables sized and derived from its grid: rebuilt when the map was
-            // edited in place (hvg::Grid::revision()) or is another one.
+            const hvg::StopCondition stop = base::gridsupport::stopWhen(ptc);
+            hvg::Path gridPath;
+            const base::PlannerStatus searched = searchGrid(s, g, startVertices, goalVertices, stop, gridPath);
+            if (searched != base::PlannerStatus::EXACT_SOLUTION)
+                return searched;
+            lastGridLength_ = hvg::pathLength(gridPath) * map_->getResolution();
+            const hvg::Path finalPath = postProcess(gridPath, stop);
+            return addSolution(start, goal, gridPath, finalPath);
+        }
+
+        base::PlannerStatus GridHVG::searchGrid(const hvg::Point &s, const hvg::Point &g,
+                                                const std::vector<hvg::Vertex> &starts,
+                                                const std::vector<hvg::Vertex> &goals, const hvg::StopCondition &stop,
+                                                hvg::Path &gridPath)
+        {
+            // All the corners of one free cell are mutually reachable, so the first candidates
+            // decide whether a path exists; later ones only matter if joining at a pinch corner
+            // bends the path from one wedge into the other. The search keeps tables sized and
+            // derived from its grid: rebuilt when the map was edited in place
+            // (hvg::Grid::revision()) or is another one.
+            const hvg::Grid &grid = map_->getGrid();
+            if (stop())
+            {
+                lastStoppedEarly_ = true;
+                return base::PlannerStatus::TIMEOUT;
+            }
             if (!searcher_ || searcherGrid_ != &grid || searcherRevision_ != grid.revision())
             {
                 searcher_ = hvg::makeSearch(search_, grid, weight_);
                 searcherGrid_ = &grid;
                 searcherRevision_ = grid.revision();
             }
-            hvg::Path gridPath;
-            bool found = false;
-            for (const Candidate &sc : startCandidates)
-            {
-                for (const Candidate &gc : goalCandidates)
+            for (const hvg::Vertex &sv : starts)
+                for (const hvg::Vertex &gv : goals)
                 {
                     hvg::SearchResult result;
                     try
                     {
-                        result = searcher_->search(sc.vertex, gc.vertex);
+                        result = searcher_->search(sv, gv, stop);
                     }
                     catch (const hvg::Error &e)
                     {
                         OMPL_ERROR("%s: %s", getName().c_str(), e.what());
                         return base::PlannerStatus::ABORT;
+                    }
+                    if (result.stopped || stop())
+                    {
+                        lastStoppedEarly_ = true;
+                        OMPL_INFORM("%s: out of time during the grid search (%s)", getName().c_str(), search_.c_str());
+                        return base::PlannerStatus::TIMEOUT;
                     }
                     if (!result.found)
                     {
@@ -380,59 +411,63 @@ namespace ompl
                     if (hvg::validatePath(grid, candidate).valid())
                     {
                         gridPath = std::move(candidate);
-                        lastStartVertex_ = sc.vertex;
-                        lastGoalVertex_ = gc.vertex;
-                        found = true;
-                        break;
-                    }
-                    if (ptc)
-                        break;
-                }
-                if (found || ptc)
-                    break;
-            }
-            if (!found && ptc)
-                return base::PlannerStatus::TIMEOUT;
-            if (!found)
-            {
-                OMPL_ERROR("%s: no valid way to join the start and goal to the grid path", getName().c_str());
-                return base::PlannerStatus::ABORT;
-            }
-            lastGridLength_ = hvg::pathLength(gridPath) * map_->getResolution();
-
-            // Phase 2: HVG, unless disabled or out of time.
-            hvg::Path finalPath = gridPath;
-            bool tautened = false;
-            if (postProcess_ && !ptc)
-            {
-                try
-                {
-                    hvg::HvgResult result = engines_->run(grid, gridPath, {}, hvgPlus_);
-                    lastStats_ = result.stats;
-                    if (result.path.size() >= 2)
-                    {
-                        finalPath = std::move(result.path);
-                        tautened = true;
+                        lastStartVertex_ = sv;
+                        lastGoalVertex_ = gv;
+                        return base::PlannerStatus::EXACT_SOLUTION;
                     }
                 }
-                catch (const hvg::Error &e)
-                {
-                    OMPL_WARN("%s: HVG failed, returning the grid path: %s", getName().c_str(), e.what());
-                }
-            }
-            else if (postProcess_)
-                OMPL_INFORM("%s: out of time after the grid search; returning the grid path", getName().c_str());
+            OMPL_ERROR("%s: no valid way to join the start and goal to the grid path", getName().c_str());
+            return base::PlannerStatus::ABORT;
+        }
 
+        hvg::Path GridHVG::postProcess(const hvg::Path &gridPath, const hvg::StopCondition &stop)
+        {
+            if (!postProcess_)
+                return gridPath;
+            const char *method = hvgPlus_ ? "hvgplus" : "HVG";
+            if (stop())
+            {
+                lastStoppedEarly_ = true;
+                OMPL_INFORM("%s: out of time before %s; returning the grid path, not tautened", getName().c_str(),
+                            method);
+                return gridPath;
+            }
+            try
+            {
+                hvg::HvgResult result = engines_->run(map_->getGrid(), gridPath, stop, hvgPlus_);
+                lastStats_ = result.stats;
+                if (result.path.size() < 2)
+                    return gridPath;
+                lastStoppedEarly_ = result.stats.stopped;
+                lastTautened_ = !result.stats.stopped;
+                if (result.stats.stopped)
+                    OMPL_INFORM("%s: out of time during %s; returning %s: %g m (the grid path: %g m)",
+                                getName().c_str(), method,
+                                result.path == gridPath ? "the grid path, not tautened" : "its best path so far",
+                                result.length * map_->getResolution(), lastGridLength_);
+                return std::move(result.path);
+            }
+            catch (const hvg::Error &e)
+            {
+                OMPL_WARN("%s: %s failed, returning the grid path: %s", getName().c_str(), method, e.what());
+            }
+            return gridPath;
+        }
+
+        base::PlannerStatus GridHVG::addSolution(const base::State *start, const base::State *goal,
+                                                 const hvg::Path &gridPath, const hvg::Path &finalPath)
+        {
             // The solution, re-checked in the world frame (the ends are the exact start and goal).
             auto path = std::make_shared<PathGeometric>(si_, start, goal);
             std::vector<base::State *> removed;  // none: the path has no state between its ends yet
             hvg::PathCheck check = base::gridsupport::writeCellPath(*map_, *si_, *path, finalPath, removed);
-            if (!check.valid() && tautened)
+            if (!check.valid() && finalPath != gridPath)
             {
                 OMPL_WARN(
                     "%s: the tautened path is invalid in the world frame (%s; cell units); returning the "
                     "grid path",
                     getName().c_str(), check.message.c_str());
+                lastTautened_ = false;
                 check = base::gridsupport::writeCellPath(*map_, *si_, *path, gridPath, removed);
             }
             if (!check.valid())
@@ -443,6 +478,8 @@ namespace ompl
             }
             for (const base::State *state : path->getStates())
                 solution_.push_back(si_->cloneState(state));
+            // An exact solution in OMPL's sense (it reaches the goal state exactly) even when it is
+            // the grid path; getLastTautened() and the planner data say whether it was tautened.
             pdef_->addSolutionPath(path, false, 0.0, getName());
             return base::PlannerStatus::EXACT_SOLUTION;
         }
@@ -450,6 +487,10 @@ namespace ompl
         void GridHVG::getPlannerData(base::PlannerData &data) const
         {
             Planner::getPlannerData(data);
+            // Benchmark copies these into each run's record.
+            data.properties["tautened BOOLEAN"] = lastTautened_ ? "1" : "0";
+            data.properties["stopped early BOOLEAN"] = lastStoppedEarly_ ? "1" : "0";
+            data.properties["grid path length REAL"] = ompl::toString(lastGridLength_);
             if (solution_.empty())
                 return;
             data.addStartVertex(base::PlannerDataVertex(solution_.front()));

@@ -60,10 +60,26 @@ namespace ompl
             return changed;
         }
 
+        bool HVGPathSimplifier::hvg(PathGeometric &path, const base::PlannerTerminationCondition &ptc)
+        {
+            std::vector<base::State *> removed;
+            const bool changed = tauten(path, removed, false, base::gridsupport::stopWhen(ptc));
+            release(removed, freeStates());
+            return changed;
+        }
+
         bool HVGPathSimplifier::hvgPlus(PathGeometric &path)
         {
             std::vector<base::State *> removed;
             const bool changed = tauten(path, removed, true, {});
+            release(removed, freeStates());
+            return changed;
+        }
+
+        bool HVGPathSimplifier::hvgPlus(PathGeometric &path, const base::PlannerTerminationCondition &ptc)
+        {
+            std::vector<base::State *> removed;
+            const bool changed = tauten(path, removed, true, base::gridsupport::stopWhen(ptc));
             release(removed, freeStates());
             return changed;
         }
@@ -132,52 +148,75 @@ namespace ompl
 
         bool HVGPathSimplifier::hvgWithShortcuts(PathGeometric &path)
         {
+            return withShortcuts(path, nullptr);
+        }
+
+        bool HVGPathSimplifier::hvgWithShortcuts(PathGeometric &path, const base::PlannerTerminationCondition &ptc)
+        {
+            return withShortcuts(path, &ptc);
+        }
+
+        bool HVGPathSimplifier::withShortcuts(PathGeometric &path, const base::PlannerTerminationCondition *ptc)
+        {
             const base::GridMapPtr map = getGridMap();
-            if (!map || path.getStateCount() < 2)
-                return hvg(path);
-            // Lengths are compared exactly on the cell-frame polylines (hvg::isNotLonger).
-            const hvg::Path input = map->cellPath(path);
-            if (!hvg::validatePath(map->getGrid(), input).valid())
-                return hvg(path);  // warns and leaves it
+            const hvg::Path input = map && path.getStateCount() >= 2 ? map->cellPath(path) : hvg::Path{};
+            if (input.empty() || !hvg::validatePath(map->getGrid(), input).valid())
+                return ptc ? hvg(path, *ptc) : hvg(path);  // warns and leaves it
+            const hvg::StopCondition stop = ptc ? base::gridsupport::stopWhen(*ptc) : hvg::StopCondition{};
 
             // Two candidates, on copies that own their states: the removed ones are always freed.
+            // Lengths are compared exactly on the cell-frame polylines (hvg::isNotLonger).
             std::vector<base::State *> removed;
             PathGeometric taut(path);
-            tauten(taut, removed, false, {});
+            tauten(taut, removed, false, stop);
             release(removed, true);
             const hvg::HvgStats tautStats = lastStats_;
             const hvg::Path tautCells = map->cellPath(taut);
 
             PathGeometric shortcut(path);
-            const bool userFrees = freeStates();
-            freeStates(true);
-            simplifyMax(shortcut);
-            freeStates(userFrees);
-            hvg::Path shortcutCells = map->cellPath(shortcut);
+            hvg::Path shortcutCells;
             bool useShortcut = false;
-            if (hvg::validatePath(map->getGrid(), shortcutCells).valid())
+            if (!stop())
             {
-                tauten(shortcut, removed, false, {});
-                release(removed, true);
-                shortcutCells = map->cellPath(shortcut);
-                useShortcut = hvg::isNotLonger(shortcutCells, tautCells);
+                const bool userFrees = freeStates();
+                freeStates(true);
+                if (ptc)
+                    simplify(shortcut, *ptc, false);
+                else
+                    simplifyMax(shortcut);
+                freeStates(userFrees);
+                if (hvg::validatePath(map->getGrid(), map->cellPath(shortcut)).valid())
+                {
+                    tauten(shortcut, removed, false, stop);
+                    release(removed, true);
+                    shortcutCells = map->cellPath(shortcut);
+                    useShortcut = hvg::isNotLonger(shortcutCells, tautCells);
+                }
             }
             if (!useShortcut)
                 lastStats_ = tautStats;
-            const PathGeometric &best = useShortcut ? shortcut : taut;
+            lastStats_.stopped = lastStats_.stopped || stop.stopped();
             const hvg::Path &bestCells = useShortcut ? shortcutCells : tautCells;
             if (bestCells == input || !hvg::isNotLonger(bestCells, input))
                 return false;
+            adopt(path, useShortcut ? shortcut : taut, removed);
+            release(removed, freeStates());
+            return true;
+        }
 
-            // Into the user's path: its first state object is kept, as by hvg(), and so is the last
-            // unless simplifyMax moved to another goal state (with a GoalSampleableRegion).
+        void HVGPathSimplifier::adopt(PathGeometric &path, const PathGeometric &best,
+                                      std::vector<base::State *> &removed) const
+        {
+            // The first state object is kept, as by hvg(), and so is the last unless simplify()
+            // moved to another goal state (with a GoalSampleableRegion).
             std::vector<base::State *> &states = path.getStates();
-            if (!si_->equalStates(states.back(), best.getState(static_cast<unsigned int>(best.getStateCount() - 1))))
+            const std::size_t n = best.getStateCount();
+            const base::State *last = best.getState(static_cast<unsigned int>(n - 1));
+            if (!si_->equalStates(states.back(), last))
             {
                 removed.push_back(states.back());
-                states.back() = si_->cloneState(best.getState(static_cast<unsigned int>(best.getStateCount() - 1)));
+                states.back() = si_->cloneState(last);
             }
-            const std::size_t n = best.getStateCount();
             for (std::size_t i = 1; i + 1 < states.size(); ++i)
                 removed.push_back(states[i]);
             std::vector<base::State *> written;
@@ -187,8 +226,6 @@ namespace ompl
                 written.push_back(si_->cloneState(best.getState(static_cast<unsigned int>(i))));
             written.push_back(states.back());
             states.swap(written);
-            release(removed, freeStates());
-            return true;
         }
 
         bool simplifySolutionWithHVG(SimpleSetup &ss, const base::GridMapPtr &map, hvg::HvgStats *stats)

@@ -200,6 +200,9 @@ TEST_F(PlannerHand, BadParameterValuesReturnFalseAndChangeNothing) {
     EXPECT_EQ(q.planner->getThreads(), 2u);
   }
   EXPECT_THROW(q.planner->setThreads(4000000000u), ompl::Exception);
+  // The range suggestion is the range the check accepts.
+  EXPECT_EQ(params["threads"].getRangeSuggestion(),
+            "0:1:" + std::to_string(ob::GridMap::MAX_THREADS));
   for (const char* bad : {"2", "yes", "", "HVGPLUS", "hvgplus "})
     EXPECT_FALSE(params.setParam("post_process", bad)) << bad;
   EXPECT_TRUE(q.planner->getPostProcess());

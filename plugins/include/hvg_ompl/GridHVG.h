@@ -12,6 +12,7 @@
 #include "hvg/engine/hvg.h"
 #include "hvg/post/hvg_plus.h"
 #include "hvg/search/grid_search.h"
+#include "hvg/util/stop.h"
 #include "hvg_ompl/GridMap.h"
 
 namespace ompl
@@ -56,11 +57,17 @@ namespace ompl
             The search object is made once per map and parameter set and reused across solve()
             calls; it is made anew when the grid was edited in place (hvg::Grid::revision()).
 
-            The termination condition is checked before the search, between the search and HVG,
-            and after HVG; a running search or HVG pass is not interrupted. If the condition
-            fires after the search, the grid path is returned as the (exact) solution. The
-            planner is deterministic and answers one query per solve() call (the first start and
-            the first goal state). */
+            The termination condition stops the grid search (checked between its expansions) and
+            the post-processing (between HVG's scans and the expansions of its graph search). If
+            it fires during the search, solve() returns TIMEOUT; if it fires later, the solution
+            is what is valid by then: the grid path, or the best path HVG had found, never longer
+            than the grid path. That is an EXACT_SOLUTION in OMPL's sense (it reaches the goal
+            state exactly; OMPL's APPROXIMATE_SOLUTION is a path that stops short of the goal), and
+            the planner says it: an OMPL_INFORM, getLastTautened() and getLastStoppedEarly(), and
+            the planner data's properties "tautened BOOLEAN", "stopped early BOOLEAN" and "grid
+            path length REAL", which ompl::tools::Benchmark records with each run. The planner is
+            deterministic and answers one query per solve() call (the first start and the first
+            goal state). */
         class GridHVG : public base::Planner
         {
         public:
@@ -82,7 +89,8 @@ namespace ompl
                 GridHVG's paths are straight segments). */
             void setup() override;
 
-            /** \brief The vertices and edges of the last solution. */
+            /** \brief The vertices and edges of the last solution, and the properties "tautened
+                BOOLEAN", "stopped early BOOLEAN" and "grid path length REAL" of the last solve(). */
             void getPlannerData(base::PlannerData &data) const override;
 
             /** \brief One of hvg::searchNames() ("astar", "wastar", "jps", "theta", "lazytheta",
@@ -166,8 +174,38 @@ namespace ompl
                 return lastGoalVertex_;
             }
 
+            /** \brief Whether the last solution is the complete result of the post-processing (HVG,
+                or hvgplus): false for the grid path (post_process off, out of time, or HVG failed)
+                and for HVG's best path when the termination condition stopped it. */
+            bool getLastTautened() const
+            {
+                return lastTautened_;
+            }
+
+            /** \brief Whether the termination condition fired before the last solve() finished its
+                work: during the grid search (TIMEOUT, no solution), or before or during the
+                post-processing (the solution is then the grid path or the best path HVG had found,
+                valid and never longer than the grid path). */
+            bool getLastStoppedEarly() const
+            {
+                return lastStoppedEarly_;
+            }
+
         private:
             void freeSolution();
+
+            /** The grid path from s to g through the first valid pair of candidate vertices. */
+            base::PlannerStatus searchGrid(const hvg::Point &s, const hvg::Point &g,
+                                           const std::vector<hvg::Vertex> &starts,
+                                           const std::vector<hvg::Vertex> &goals, const hvg::StopCondition &stop,
+                                           hvg::Path &gridPath);
+
+            /** HVG or hvgplus on the grid path (the grid path itself if off, failed or out of time). */
+            hvg::Path postProcess(const hvg::Path &gridPath, const hvg::StopCondition &stop);
+
+            /** Writes \e finalPath (else \e gridPath) as the solution, checked in the world frame. */
+            base::PlannerStatus addSolution(const base::State *start, const base::State *goal,
+                                            const hvg::Path &gridPath, const hvg::Path &finalPath);
 
             base::GridMapPtr map_;
             base::GridMapPtr givenMap_;
@@ -184,6 +222,8 @@ namespace ompl
 
             std::vector<base::State *> solution_;
             double lastGridLength_{0.0};
+            bool lastTautened_{false};
+            bool lastStoppedEarly_{false};
             hvg::HvgStats lastStats_;
             hvg::Vertex lastStartVertex_;
             hvg::Vertex lastGoalVertex_;

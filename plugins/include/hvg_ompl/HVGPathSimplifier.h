@@ -87,6 +87,13 @@ namespace ompl
                 writes. */
             bool hvg(PathGeometric &path);
 
+            /** \brief As hvg(path), within the time \e ptc allows, as OMPL's simplify(path, ptc):
+                the engine checks \e ptc between its scans and between the expansions of its graph
+                search, and returns soon after it fires with the best valid path it has found, never
+                longer than the input (the input itself if none); getLastHvgStats().stopped then says
+                so. A condition that never fires gives hvg(path)'s result. */
+            bool hvg(PathGeometric &path, const base::PlannerTerminationCondition &ptc);
+
             /** \brief As hvg(), with hvg::HvgPlus: after HVG, an exact any-angle search (ANYA)
                 between the path's ends, which may end in another homotopy class (ends that are
                 not lattice points, as those of sampling planners, are joined to the nearest
@@ -97,6 +104,10 @@ namespace ompl
                 The state objects, freeing (freeStates()), warnings and return value are those of
                 hvg(); getLastHvgStats() gives the HVG part's statistics. */
             bool hvgPlus(PathGeometric &path);
+
+            /** \brief As hvgPlus(path), within the time \e ptc allows (as hvg(path, ptc); the exact
+                search after HVG stops too, and HVG's result is kept if it has not finished). */
+            bool hvgPlus(PathGeometric &path, const base::PlannerTerminationCondition &ptc);
 
             /** \brief hvg() does not look for shorter homotopy classes, and OMPL's shortcutting may
                 reach one (when a shortcut jumps over an obstacle the input winds around). This
@@ -113,8 +124,16 @@ namespace ompl
                 otherwise (the copies' own states are always freed). */
             bool hvgWithShortcuts(PathGeometric &path);
 
+            /** \brief As hvgWithShortcuts(path), within the time \e ptc allows: the copy is shortcut
+                by simplify(copy, ptc, false) instead of simplifyMax(), both HVG runs stop as in
+                hvg(path, ptc), and the shortcut candidate is skipped if \e ptc fired during the first
+                run. The result is valid and never longer than the input; getLastHvgStats().stopped
+                says whether \e ptc cut the call short. */
+            bool hvgWithShortcuts(PathGeometric &path, const base::PlannerTerminationCondition &ptc);
+
             /** \brief The statistics of the last hvg() call that ran the engine (for
-                hvgWithShortcuts(), those of the candidate kept). */
+                hvgWithShortcuts(), those of the candidate kept). With a termination condition,
+                stopped says whether it cut the call short. */
             const hvg::HvgStats &getLastHvgStats() const
             {
                 return lastStats_;
@@ -147,6 +166,13 @@ namespace ompl
                 to \e removed. The engine gives up soon after \e stop fires. */
             bool tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus,
                         const hvg::StopCondition &stop);
+
+            /** hvgWithShortcuts(), with \e ptc if not null. */
+            bool withShortcuts(PathGeometric &path, const base::PlannerTerminationCondition *ptc);
+
+            /** Makes \e path the states of \e best: the first state object is kept, and the last
+                too unless \e best ends elsewhere; the replaced ones are appended to \e removed. */
+            void adopt(PathGeometric &path, const PathGeometric &best, std::vector<base::State *> &removed) const;
 
             /** Frees \e states if \e free, and empties the list either way. */
             void release(std::vector<base::State *> &states, bool free) const;
