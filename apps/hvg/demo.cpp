@@ -78,8 +78,8 @@ int runDemo(const DemoArgs& a) {
 
   const std::string png = (std::filesystem::path(a.out) / "hvg-demo.png").string();
   const std::string svg = (std::filesystem::path(a.out) / "hvg-demo.svg").string();
-  drawQuery(grid, names, run, png, false);
-  drawQuery(grid, names, run, svg, true);
+  drawQuery(robot, names, run, png, false);
+  drawQuery(robot, names, run, svg, true);
   std::cout << "A* " << fixed(run.search.length, 3) << " -> HVG " << fixed(run.finalLength, 3)
             << "\npicture  " << png << "\npicture  " << svg << "\n";
   return run.check.valid() ? 0 : kExitCheck;

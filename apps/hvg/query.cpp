@@ -5,8 +5,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "render/render.h"
-
 namespace hvg::cli {
 
 namespace {
@@ -128,10 +126,18 @@ nlohmann::ordered_json queryJson(const Grid& grid, const QueryNames& names, cons
   return j;
 }
 
-void drawQuery(const Grid& grid, const QueryNames& names, const QueryRun& run,
-               const std::string& file, bool svg) {
+PictureGeometry drawQuery(const RobotMap& map, const QueryNames& names, const QueryRun& run,
+                          const std::string& file, bool svg) {
+  const Grid& grid = map.grid;
   Drawing d;
   d.grid = &grid;
+  d.yUp = map.ros;
+  if (map.ros) d.frame = WorldFrame{map.info.originX, map.info.originY, map.info.resolution};
+  if (map.radiusCells > 0.0) {
+    d.original = &map.original;
+    d.inflatedLabel = "inflated for the robot's radius (" + exact(map.radiusCells) + " cells" +
+                      (map.ros ? ", " + exact(map.radius) + " m)" : ")");
+  }
   d.title = std::filesystem::path(names.map).filename().string() + " (" +
             std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
             "): " + names.planner + " + " + names.post;
@@ -163,6 +169,12 @@ void drawQuery(const Grid& grid, const QueryNames& names, const QueryRun& run,
     writeSvg(d, file);
   else
     writePng(d, file);
+  return pictureGeometry(d);
+}
+
+nlohmann::ordered_json pictureJson(const PictureGeometry& g) {
+  return {{"width", g.width},      {"height", g.height},   {"cell_pixels", g.cellPixels},
+          {"map_left", g.originX}, {"map_top", g.originY}, {"y_up", g.yUp}};
 }
 
 }  // namespace hvg::cli

@@ -9,6 +9,8 @@
 
 #include "cli.h"
 #include "hvg/domain/path_validator.h"
+#include "render/render.h"
+#include "robot.h"
 
 namespace hvg::cli {
 
@@ -38,8 +40,13 @@ struct QueryNames {
 std::string describeQuery(const Grid& grid, const QueryNames& names, const QueryRun& run);
 /// The same as JSON, with both paths.
 nlohmann::ordered_json queryJson(const Grid& grid, const QueryNames& names, const QueryRun& run);
-/// Writes the picture (the format chosen by the caller). Throws hvg::Error if it cannot.
-void drawQuery(const Grid& grid, const QueryNames& names, const QueryRun& run,
-               const std::string& file, bool svg);
+/// Writes the picture of a query on map.grid (the format chosen by the caller): a map.yaml as
+/// RViz shows it (y up, axes in metres), other maps y down with axes in cells, the cells the
+/// robot's inflation blocked apart from the map's own. Returns where the map is in the picture.
+/// Throws hvg::Error if it cannot.
+PictureGeometry drawQuery(const RobotMap& map, const QueryNames& names, const QueryRun& run,
+                          const std::string& file, bool svg);
+/// The picture's geometry for --json: its size, pixels per cell, the map's top-left pixel, y up.
+nlohmann::ordered_json pictureJson(const PictureGeometry& g);
 
 }  // namespace hvg::cli

@@ -1,8 +1,10 @@
 #include "robot.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "hvg/domain/inflate.h"
@@ -57,6 +59,14 @@ void applyRect(Grid& grid, const std::string& option, const std::string& text, b
 
 std::string metres(double x) { return fixed(x, 4); }
 
+// The whole text is a finite decimal number.
+bool parseMetres(const std::string& text, double* value) {
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(first, last, *value);
+  return first != last && ec == std::errc() && ptr == last && std::isfinite(*value);
+}
+
 }  // namespace
 
 void addRobotOptions(CLI::App* sub, RobotArgs* args, bool edits) {
@@ -77,6 +87,7 @@ void addRobotOptions(CLI::App* sub, RobotArgs* args, bool edits) {
 
 RobotMap loadRobotMap(const std::string& path, const ImageOptions& image, const RobotArgs& args) {
   RobotMap m;
+  m.file = path;
   if (isYaml(path)) {
     RosMapOptions options;
     options.unknownIsFree = args.unknownFree;
@@ -103,6 +114,62 @@ void checkRobotQueryPoint(const RobotMap& map, const Vertex& v, const std::strin
     throw UsageError(option + " " + std::to_string(v.x) + "," + std::to_string(v.y) +
                      " is closer than the robot's radius (" + exact(map.radiusCells) +
                      " cells) to an obstacle or the map's edge");
+}
+
+void checkScenarioOnMap(const std::vector<ScenarioQuery>& queries, const RobotMap& map,
+                        const std::string& scen) {
+  try {
+    checkScenario(queries, map.original, scen);
+  } catch (const ParseError& e) {
+    if (!map.ros) throw;
+    const std::string where =
+        e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : std::string()) + ": ";
+    const std::filesystem::path image =
+        std::filesystem::path(map.file).parent_path() / map.info.image;
+    throw ParseError(e.file(), e.line(),
+                     std::string(e.what()).substr(where.size()) +
+                         " (the map is a map.yaml, read y up as ROS does: its cell (x, y) is "
+                         "image row H - 1 - y, while a .scen counts y down from the image's top "
+                         "row, so the scenario's y is flipped here; run it against the image, "
+                         "--map " +
+                         image.lexically_normal().string() + ", or write it with y' = " +
+                         std::to_string(map.original.height() - 1) + " - y)");
+  }
+}
+
+WorldQueryPoint worldQueryPoint(const RobotMap& map, const std::string& option,
+                                const std::string& text) {
+  const size_t comma = text.find(',');
+  WorldQueryPoint p;
+  if (comma == std::string::npos || !parseMetres(text.substr(0, comma), &p.world.x) ||
+      !parseMetres(text.substr(comma + 1), &p.world.y))
+    throw UsageError(option + ": expected a world point X,Y in metres (two numbers, e.g. " +
+                     "1.5,-2.25), got '" + text + "'");
+  if (!map.ros)
+    throw UsageError(option + " needs a map with a world frame (a map.yaml); this map has " +
+                     "none: give the lattice point with " +
+                     option.substr(0, option.find("-world")));
+  const RosMapInfo& i = map.info;
+  const double x1 = i.originX + map.grid.width() * i.resolution;
+  const double y1 = i.originY + map.grid.height() * i.resolution;
+  const double cx = (p.world.x - i.originX) / i.resolution;
+  const double cy = (p.world.y - i.originY) / i.resolution;
+  const double slack = 1e-9;  // cells: a bound written in metres may round just outside
+  if (!(cx >= -slack && cx <= map.grid.width() + slack && cy >= -slack &&
+        cy <= map.grid.height() + slack))
+    throw UsageError(option + " " + text + " is outside the map's frame: x from " +
+                     exact(i.originX) + " to " + exact(x1) + " m, y from " + exact(i.originY) +
+                     " to " + exact(y1) + " m");
+  p.lattice = {static_cast<int32_t>(std::lround(std::clamp(cx, 0.0, 1.0 * map.grid.width()))),
+               static_cast<int32_t>(std::lround(std::clamp(cy, 0.0, 1.0 * map.grid.height())))};
+  p.offset = std::hypot(cx - p.lattice.x, cy - p.lattice.y) * i.resolution;
+  return p;
+}
+
+std::string describeWorldPoint(const WorldQueryPoint& p, const std::string& which) {
+  return "world    " + which + " (" + exact(p.world.x) + ", " + exact(p.world.y) +
+         ") m -> lattice point " + std::to_string(p.lattice.x) + "," + std::to_string(p.lattice.y) +
+         " (" + metres(p.offset) + " m away)\n";
 }
 
 std::string describeRobot(const RobotMap& map, const Path& finalPath, double finalLength) {

@@ -61,7 +61,7 @@ int runScen(const ScenArgs& a) {
   const RobotMap robot = loadRobotMap(a.map, {}, a.robot);
   const Grid& grid = robot.grid;
   std::vector<ScenarioQuery> queries = readScenario(a.scen);
-  checkScenario(queries, robot.original, a.scen);
+  checkScenarioOnMap(queries, robot, a.scen);
   const size_t limit = static_cast<size_t>(a.limit);
   const size_t total = limit > 0 && limit < queries.size() ? limit : queries.size();
 
@@ -184,8 +184,14 @@ void addScenCommand(CLI::App& app, Action* action) {
       "scen",
       "Run every query of a MovingAI scenario (start and goal: the top-left corner of "
       "each scenario cell, the lattice vertex (x, y)).");
-  sub->add_option("--map", args->map, "MovingAI .map file")->required();
-  sub->add_option("--scen", args->scen, "MovingAI .scen file for the map")->required();
+  sub->add_option("--map", args->map,
+                  "Map file: MovingAI .map or PNG/PGM/PPM image (y down from the top row), or ROS "
+                  "map_server map.yaml (y up from the bottom row, as ROS)")
+      ->required();
+  sub->add_option("--scen", args->scen,
+                  "MovingAI .scen file for the map; its cells (x, y) are used as they are, so a "
+                  "scenario written for an image (y down) is flipped on the image's map.yaml")
+      ->required();
   addMethodOptions(sub, args.get());
   sub->add_option("--limit", args->limit, "Only the first K queries (0 = all)")
       ->check(CLI::Range(0LL, 1000000000LL));

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hvg/domain/path_validator.h"
+#include "hvg/io/image.h"
 #include "hvg/io/movingai.h"
 #include "hvg/io/ros_map.h"
 #include "support/clearance.h"
@@ -150,6 +151,106 @@ TEST_F(CliRobotTest, MapYamlIsYUpWithWorldCoordinates) {
       << text.out;
 }
 
+TEST_F(CliRobotTest, PictureOfAMapYamlIsItsImageTheRightWayUp) {
+  const std::string yaml = writeRoom();
+  const std::string png = (dir_ / "room.png").string();
+  // A short query in the image's bottom-left corner, away from the cells compared below.
+  const nlohmann::json j =
+      planJson({"--map", yaml, "--start", "0,0", "--goal", "1,0", "--png", png});
+  const nlohmann::json& pic = j["picture"];
+  ASSERT_TRUE(pic["y_up"].get<bool>());
+  const int cell = pic["cell_pixels"].get<int>();
+  const double left = pic["map_left"].get<double>();
+  const double top = pic["map_top"].get<double>();
+  const hvg::ImagePixels source = hvg::readImagePixels((dir_ / "room.pgm").string());
+  const hvg::ImagePixels picture = hvg::readImagePixels(png);
+  ASSERT_EQ(picture.width, pic["width"].get<int>());
+  int compared = 0;
+  for (int row = 0; row < source.height; ++row)
+    for (int col = 0; col < source.width; ++col) {
+      if (row == source.height - 1 && col <= 2) continue;  // the path and its markers
+      const bool blocked = source.grey[row * source.width + col] != 254;  // wall or unknown
+      const int x = static_cast<int>(left + (col + 0.5) * cell);
+      const int y = static_cast<int>(top + (row + 0.5) * cell);
+      const int grey = picture.grey[y * picture.width + x];
+      EXPECT_EQ(grey < 128, blocked) << "image pixel (" << col << ", " << row << ")";
+      ++compared;
+    }
+  EXPECT_EQ(compared, 77);
+}
+
+TEST_F(CliRobotTest, WorldCoordinatesAreCheckedAgainstTheFrame) {
+  const std::string yaml = writeRoom();  // origin (-2, 1.5), 0.05 m cells, 10 x 8
+  // Lattice point (1, 6) is (-1.95, 1.8) m; (9, 6) is (-1.55, 1.8) m.
+  const nlohmann::json cells = planJson({"--map", yaml, "--start", "1,6", "--goal", "9,6"});
+  const nlohmann::json metres =
+      planJson({"--map", yaml, "--start-world", "-1.95,1.8", "--goal-world", "-1.56,1.79"});
+  EXPECT_EQ(metres["path"], cells["path"]);
+  const CliRun text =
+      hvg({"plan", "--map", yaml, "--start-world", "-1.95,1.8", "--goal-world", "-1.56,1.79"});
+  EXPECT_TRUE(
+      contains(text.out, "world    goal (-1.56, 1.79) m -> lattice point 9,6 (0.0141 m away)"))
+      << text.out;
+  // The frame's far corner is in it; a centimetre beyond is not.
+  EXPECT_EQ(hvg({"plan", "--map", yaml, "--start-world", "-1.5,1.9", "--goal", "1,2"}).code, 0);
+  const CliRun outside =
+      hvg({"plan", "--map", yaml, "--start-world", "-1.49,1.8", "--goal", "1,2"});
+  EXPECT_EQ(outside.code, 2);
+  EXPECT_TRUE(contains(outside.err,
+                       "--start-world -1.49,1.8 is outside the map's frame: x from -2 to -1.5 m"))
+      << outside.err;
+  // Inside the frame, but too close to the wall for the robot.
+  const CliRun close = hvg(
+      {"plan", "--map", yaml, "--start-world", "-1.76,1.8", "--goal", "1,2", "--radius", "0.1"});
+  EXPECT_EQ(close.code, 2);
+  EXPECT_TRUE(contains(close.err, "--start-world -1.76,1.8 -> 5,6 is closer than the robot's"))
+      << close.err;
+  // A map without a frame, bad numbers, both forms or neither.
+  const std::string berlin = HVG_DATA_DIR "/Berlin_0_256.map";
+  const CliRun noFrame = hvg({"plan", "--map", berlin, "--start-world", "1,1", "--goal", "2,2"});
+  EXPECT_EQ(noFrame.code, 2);
+  EXPECT_TRUE(contains(noFrame.err, "--start-world needs a map with a world frame")) << noFrame.err;
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--start-world", "1;2", "--goal", "1,2"},
+        {"--start-world", "nan,1.8", "--goal", "1,2"},
+        {"--start", "1,6", "--start-world", "-1.95,1.8", "--goal", "1,2"},
+        {"--goal", "1,2"}}) {
+    std::vector<std::string> args = {"plan", "--map", yaml};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const CliRun r = hvg(args);
+    EXPECT_EQ(r.code, 2) << bad.front();
+    EXPECT_TRUE(contains(r.err, "--start")) << r.err;
+  }
+}
+
+TEST_F(CliRobotTest, ScenOnAMapYamlSaysItsYIsFlipped) {
+  const std::string yaml = writeRoom();
+  // Cell (5, 6) of the image read y down (row 6) is free; on the map.yaml (y up) it is the wall.
+  const std::string scen = write("room.scen", "version 1\n0\troom.pgm\t10\t8\t5\t6\t9\t6\t4\n");
+  const CliRun onYaml = hvg({"scen", "--map", yaml, "--scen", scen});
+  EXPECT_EQ(onYaml.code, 1);
+  EXPECT_TRUE(contains(onYaml.err,
+                       "room.scen:2: start cell (5, 6) is blocked (the map is a map.yaml, "
+                       "read y up as ROS does"))
+      << onYaml.err;
+  EXPECT_TRUE(contains(onYaml.err, "--map " + (dir_ / "room.pgm").string())) << onYaml.err;
+  EXPECT_TRUE(contains(onYaml.err, "y' = 7 - y")) << onYaml.err;
+  const CliRun onImage = hvg({"scen", "--map", (dir_ / "room.pgm").string(), "--scen", scen});
+  EXPECT_EQ(onImage.code, 0) << onImage.err;
+  // On a map read y down, a blocked cell is just that.
+  const std::string wall = write("wall.scen", "version 1\n0\troom.pgm\t10\t8\t5\t2\t9\t6\t4\n");
+  const CliRun blocked = hvg({"scen", "--map", (dir_ / "room.pgm").string(), "--scen", wall});
+  EXPECT_EQ(blocked.code, 1);
+  EXPECT_TRUE(contains(blocked.err, "start cell (5, 2) is blocked\n")) << blocked.err;
+}
+
+TEST_F(CliRobotTest, ScenHelpNamesEveryMapFormat) {
+  const CliRun r = hvg({"scen", "--help"});
+  EXPECT_EQ(r.code, 0);
+  for (const char* format : {"MovingAI .map", "PNG/PGM/PPM", "map.yaml"})
+    EXPECT_TRUE(contains(r.out, format)) << format << "\n" << r.out;
+}
+
 TEST_F(CliRobotTest, UnknownCellsAreBlockedUnlessAskedOtherwise) {
   const std::string yaml = writeRoom();
   // The straight line from (7, 0) to (10, 2) crosses the unknown cells (8, 0) and (8, 1).
@@ -158,8 +259,9 @@ TEST_F(CliRobotTest, UnknownCellsAreBlockedUnlessAskedOtherwise) {
       planJson({"--map", yaml, "--start", "7,0", "--goal", "10,2", "--unknown-free"});
   EXPECT_NEAR(free["length"].get<double>(), std::hypot(3.0, 2.0), 1e-9);
   EXPECT_GT(blocked["length"].get<double>(), std::hypot(3.0, 2.0) + 0.1);
-  const CliRun onMovingAi = hvg({"plan", "--map", HVG_DATA_DIR "/Berlin_0_256.map", "--start",
-                                 "41,156", "--goal", "252,233", "--unknown-free"});
+  const std::string berlin = std::string(HVG_DATA_DIR) + "/Berlin_0_256.map";
+  const CliRun onMovingAi =
+      hvg({"plan", "--map", berlin, "--start", "41,156", "--goal", "252,233", "--unknown-free"});
   EXPECT_EQ(onMovingAi.code, 2);
   EXPECT_TRUE(contains(onMovingAi.err, "--unknown-free applies to map.yaml maps only"))
       << onMovingAi.err;

@@ -1,4 +1,5 @@
-// The picture library: map orientation (y down), colours where things are drawn, scaling, errors.
+// The picture library: map orientation (y down, or y up as RViz shows a map.yaml), inflated
+// cells apart, axes in cells or metres, colours where things are drawn, scaling, errors.
 #include <cairo.h>
 #include <gtest/gtest.h>
 
@@ -37,7 +38,7 @@ class PngImage {
     const unsigned char* data = cairo_image_surface_get_data(surface_.get());
     const int stride = cairo_image_surface_get_stride(surface_.get());
     uint32_t v;
-    std::memcpy(&v, data + iy * stride + ix * 4, 4);
+    std::memcpy(&v, data + static_cast<ptrdiff_t>(iy) * stride + static_cast<ptrdiff_t>(ix) * 4, 4);
     return {static_cast<int>((v >> 16) & 255), static_cast<int>((v >> 8) & 255),
             static_cast<int>(v & 255)};
   }
@@ -45,6 +46,13 @@ class PngImage {
  private:
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface_;
 };
+
+namespace test_render {
+std::string readAll(const std::string& file) {
+  std::ifstream in(file);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+}  // namespace test_render
 
 std::string tempFile(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "hvg_render_test";
@@ -101,6 +109,108 @@ TEST(RenderTest, MapCellsAreDrawnWithYDown) {
       }
     }
   }
+}
+
+bool dark(const Pixel& p) { return p.r < 128 && p.g < 128 && p.b < 128; }
+bool white(const Pixel& p) { return p.r == 255 && p.g == 255 && p.b == 255; }
+
+TEST(RenderTest, YUpDrawsRowZeroAtTheBottom) {
+  const Grid grid = sampleGrid();
+  Drawing d;
+  d.grid = &grid;
+  d.yUp = true;
+  d.paths.push_back(finalPathLayer({{0, 0}, {0, 5}}, "up the left side"));
+  const std::string file = tempFile("y_up.png");
+  writePng(d, file);
+  const PictureGeometry geo = pictureGeometry(d);
+  EXPECT_TRUE(geo.yUp);
+  PngImage img(file);
+  ASSERT_TRUE(img.ok());
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) {
+      // Row y of the grid is picture row height - 1 - y of the map, from its top.
+      const Pixel p = img.at(geo.pixelX(x + 0.5), geo.pixelY(y + 0.5));
+      EXPECT_LT(geo.pixelY(y + 0.5), geo.originY + (grid.height() - y) * geo.cellPixels);
+      if (grid.blocked(x, y))
+        EXPECT_TRUE(dark(p)) << "cell " << x << "," << y;
+      else
+        EXPECT_TRUE(white(p)) << "cell " << x << "," << y;
+    }
+  // Cell (0, 0) is blocked, (0, 4) free: the top-left of the map is free, the bottom-left not.
+  EXPECT_TRUE(white(img.at(geo.originX + 5, geo.originY + 5)));
+  EXPECT_TRUE(dark(img.at(geo.originX + 5, geo.originY + 5 * geo.cellPixels - 5)));
+}
+
+TEST(RenderTest, InflatedCellsAreMarkedApart) {
+  const Grid original = sampleGrid();
+  Grid inflated = original;
+  inflated.setBlocked(5, 0, true);
+  inflated.setBlocked(6, 0, true);
+  Drawing d;
+  d.grid = &inflated;
+  d.original = &original;
+  for (const bool svg : {false, true}) {
+    const std::string file = tempFile(svg ? "inflated.svg" : "inflated.png");
+    if (svg) {
+      writeSvg(d, file);
+      const std::string text = test_render::readAll(file);
+      // The inflated colour (0.78, 0.70, 0.70) fills the map's runs and the legend's swatch.
+      size_t fills = 0;
+      for (size_t at = text.find("rgb(78%,70%,70%)"); at != std::string::npos;
+           at = text.find("rgb(78%,70%,70%)", at + 1))
+        ++fills;
+      EXPECT_EQ(fills, 2u);
+      continue;
+    }
+    writePng(d, file);
+    const PictureGeometry geo = pictureGeometry(d);
+    PngImage img(file);
+    ASSERT_TRUE(img.ok());
+    const Pixel real = img.at(geo.pixelX(0.5), geo.pixelY(0.5));
+    const Pixel added = img.at(geo.pixelX(5.5), geo.pixelY(0.5));
+    EXPECT_TRUE(dark(real));
+    EXPECT_FALSE(dark(added));
+    EXPECT_FALSE(white(added));
+    EXPECT_GT(added.r, added.b);  // a reddish grey
+    EXPECT_TRUE(white(img.at(geo.pixelX(4.5), geo.pixelY(0.5))));
+  }
+}
+
+TEST(RenderTest, AxesAreInCellsOrInMetres) {
+  const Grid grid = sampleGrid();  // 7 x 5 cells of 40 pixels
+  Drawing d;
+  d.grid = &grid;
+  // In cells: a tick every 2 cells (60 pixels at least), at x = 0, 2, 4, 6.
+  const std::string cells = tempFile("axes_cells.png");
+  writePng(d, cells);
+  const PictureGeometry geo = pictureGeometry(d);
+  const double below = geo.originY + 5 * geo.cellPixels + 2;
+  PngImage a(cells);
+  ASSERT_TRUE(a.ok());
+  EXPECT_TRUE(dark(a.at(geo.pixelX(2), below)));
+  EXPECT_TRUE(dark(a.at(geo.pixelX(4), below)));
+  EXPECT_FALSE(dark(a.at(geo.pixelX(1.5), below)));
+  // In metres, 0.05 m cells from x = 0.025 m: a tick every 0.1 m, at x = 0.1, 0.2, 0.3 m, which
+  // are cells 1.5, 3.5, 5.5.
+  d.frame = WorldFrame{0.025, 0.0, 0.05};
+  const std::string metres = tempFile("axes_metres.png");
+  writePng(d, metres);
+  PngImage b(metres);
+  ASSERT_TRUE(b.ok());
+  const PictureGeometry geoM = pictureGeometry(d);
+  EXPECT_TRUE(dark(b.at(geoM.pixelX(1.5), below)));
+  EXPECT_TRUE(dark(b.at(geoM.pixelX(3.5), below)));
+  EXPECT_FALSE(dark(b.at(geoM.pixelX(2), below)));
+  // Without axes, nothing below the map but the background.
+  DrawOptions bare;
+  bare.showAxes = false;
+  const std::string plain = tempFile("axes_none.png");
+  writePng(d, plain, bare);
+  PngImage c(plain);
+  ASSERT_TRUE(c.ok());
+  const PictureGeometry geoN = pictureGeometry(d, bare);
+  EXPECT_FALSE(dark(c.at(geoN.pixelX(1.5), below)));
+  EXPECT_LT(geoN.height, geoM.height);
 }
 
 TEST(RenderTest, PathsAndMarkersAreDrawnWhereTheyAre) {
