@@ -112,6 +112,15 @@ TEST(FarFrames, ToleranceFollowsTheFrame) {
   EXPECT_GT(far.getSnapTolerance(), std::ldexp(1.0, -30) / 0.05);
   EXPECT_LT(far.getSnapTolerance(), 1e-6);
   EXPECT_EQ(far.inflated(0.1)->getSnapTolerance(), far.getSnapTolerance());
+  // docs/ompl.md's table (256 x 256, the farthest coordinate origin + 256 r).
+  const auto tolerance = [](double far, double r) {
+    return ob::GridMap::frameTolerance(256, 256, far - 256 * r, 0.0, r);
+  };
+  EXPECT_NEAR(tolerance(5e6, 0.05), 7.5e-8, 0.05e-8);
+  EXPECT_NEAR(tolerance(1e7, 0.001), 7.5e-6, 0.05e-6);
+  EXPECT_NEAR(tolerance(1e6, 0.1), 4.7e-9, 0.05e-9);
+  EXPECT_NEAR(tolerance(1e9, 0.001), 4.8e-4, 0.05e-4);
+  EXPECT_EQ(tolerance(256 * 0.1, 0.1), ob::GridMap::MIN_SNAP_TOLERANCE);
   // A frame the doubles cannot resolve is refused, saying why.
   try {
     const ob::GridMap absurd(grid, 1e13, 0.0, 0.001);
