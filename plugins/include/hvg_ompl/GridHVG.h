@@ -65,7 +65,8 @@ namespace ompl
             state exactly; OMPL's APPROXIMATE_SOLUTION is a path that stops short of the goal), and
             the planner says it: an OMPL_INFORM, getLastTautened() and getLastStoppedEarly(), and
             the planner data's properties "tautened BOOLEAN", "stopped early BOOLEAN" and "grid
-            path length REAL", which ompl::tools::Benchmark records with each run. The planner is
+            path length REAL", which ompl::tools::Benchmark records with each run. Building the
+            search's tables for a map it has not seen is not interrupted. The planner is
             deterministic and answers one query per solve() call (the first start and the first
             goal state). */
         class GridHVG : public base::Planner
