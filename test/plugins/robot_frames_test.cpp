@@ -113,8 +113,8 @@ TEST(FarFrames, ToleranceFollowsTheFrame) {
   EXPECT_LT(far.getSnapTolerance(), 1e-6);
   EXPECT_EQ(far.inflated(0.1)->getSnapTolerance(), far.getSnapTolerance());
   // docs/ompl.md's table (256 x 256, the farthest coordinate origin + 256 r).
-  const auto tolerance = [](double far, double r) {
-    return ob::GridMap::frameTolerance(256, 256, far - 256 * r, 0.0, r);
+  const auto tolerance = [](double farthest, double r) {
+    return ob::GridMap::frameTolerance(256, 256, farthest - 256 * r, 0.0, r);
   };
   EXPECT_NEAR(tolerance(5e6, 0.05), 7.5e-8, 0.05e-8);
   EXPECT_NEAR(tolerance(1e7, 0.001), 7.5e-6, 0.05e-6);
