@@ -54,32 +54,28 @@ namespace ompl
 
         bool HVGPathSimplifier::hvg(PathGeometric &path)
         {
-            std::vector<base::State *> removed;
-            const bool changed = tauten(path, removed, false, {});
-            release(removed, freeStates());
-            return changed;
+            return tautenAndRelease(path, false, {});
         }
 
         bool HVGPathSimplifier::hvg(PathGeometric &path, const base::PlannerTerminationCondition &ptc)
         {
-            std::vector<base::State *> removed;
-            const bool changed = tauten(path, removed, false, base::gridsupport::stopWhen(ptc));
-            release(removed, freeStates());
-            return changed;
+            return tautenAndRelease(path, false, base::gridsupport::stopWhen(ptc));
         }
 
         bool HVGPathSimplifier::hvgPlus(PathGeometric &path)
         {
-            std::vector<base::State *> removed;
-            const bool changed = tauten(path, removed, true, {});
-            release(removed, freeStates());
-            return changed;
+            return tautenAndRelease(path, true, {});
         }
 
         bool HVGPathSimplifier::hvgPlus(PathGeometric &path, const base::PlannerTerminationCondition &ptc)
         {
+            return tautenAndRelease(path, true, base::gridsupport::stopWhen(ptc));
+        }
+
+        bool HVGPathSimplifier::tautenAndRelease(PathGeometric &path, bool plus, const hvg::StopCondition &stop)
+        {
             std::vector<base::State *> removed;
-            const bool changed = tauten(path, removed, true, base::gridsupport::stopWhen(ptc));
+            const bool changed = tauten(path, removed, plus, stop);
             release(removed, freeStates());
             return changed;
         }

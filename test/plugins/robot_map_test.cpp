@@ -172,8 +172,7 @@ TEST_F(RobotMap, EditsAreSeenByTheCheckersAndThePlanners) {
   EXPECT_EQ(map->getRevision(), revision + 19);
   EXPECT_FALSE(validAt(si, map, 10.0 + 10.5 * 0.5, 20.0 + 5.5 * 0.5));
   EXPECT_TRUE(validAt(si, map, 10.0 + 10.5 * 0.5, 20.0 + 19.5 * 0.5));
-  og::PathGeometric stale = before;
-  EXPECT_FALSE(stale.check());  // the motion validator sees the wall
+  EXPECT_FALSE(before.check());  // the motion validator sees the wall
 
   // The planners' trees and the problem definitions' solutions were checked on the old map:
   // clear() them (SimpleSetup::clear keeps the start and goal).

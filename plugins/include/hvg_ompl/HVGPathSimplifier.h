@@ -167,6 +167,9 @@ namespace ompl
             bool tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus,
                         const hvg::StopCondition &stop);
 
+            /** tauten(), then the replaced states freed if freeStates(). */
+            bool tautenAndRelease(PathGeometric &path, bool plus, const hvg::StopCondition &stop);
+
             /** hvgWithShortcuts(), with \e ptc if not null. */
             bool withShortcuts(PathGeometric &path, const base::PlannerTerminationCondition *ptc);
 
