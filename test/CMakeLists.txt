@@ -39,12 +39,13 @@ foreach(t anya_test astar_test baselines_shared_maps_test jps_test lattice_test 
           search_shared_maps_test theta_star_test)
   hvg_add_test(${t} LABEL search SOURCES search/${t}.cpp)
 endforeach()
-foreach(t greedy_test hvg_test string_pull_test thread_pool_test)
+foreach(t greedy_test hvg_test post_processor_test string_pull_test thread_pool_test)
   hvg_add_test(${t} LABEL post SOURCES post/${t}.cpp)
 endforeach()
 foreach(t stop_search_test stop_test)
   hvg_add_test(${t} LABEL util SOURCES util/${t}.cpp)
 endforeach()
+hvg_add_test(plan_many_test LABEL batch SOURCES batch/plan_many_test.cpp)
 foreach(t pool_lifetime_test shared_engine_test shared_grid_test)
   hvg_add_test(${t} LABEL concurrency SOURCES concurrency/${t}.cpp)
 endforeach()
@@ -66,6 +67,8 @@ if(HVG_BUILD_DEMOS)
   # cli_test runs bin/hvg; render_test draws with hvg_render.
   hvg_add_test(cli_test LABEL demos SOURCES demos/cli_test.cpp LIBS hvg_render DEPENDS hvg_cli
                DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
+  hvg_add_test(cli_jobs_test LABEL demos SOURCES demos/cli_jobs_test.cpp DEPENDS hvg_cli
+               DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(cli_robot_test LABEL demos SOURCES demos/cli_robot_test.cpp LIBS CGAL::CGAL
                DEPENDS hvg_cli DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(render_test LABEL demos SOURCES demos/render_test.cpp
@@ -84,6 +87,33 @@ add_test(NAME plot_bench_test
          COMMAND ${HVG_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_bench_test.py
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_bench_test)
 set_tests_properties(plot_bench_test PROPERTIES LABELS bench)
+add_test(NAME plot_batch_test
+         COMMAND ${HVG_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/plot_batch_test.py
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/plot_batch_test)
+set_tests_properties(plot_batch_test PROPERTIES LABELS bench)
+# The Python module's pytest suite (python/tests, docs/python.md) on the build tree's package.
+# Under ASan the interpreter is not instrumented: the runtime (and libstdc++, whose __cxa_throw
+# ASan intercepts) is preloaded, and the interpreter's own allocations kept until exit are
+# suppressed. Not under TSan (it cannot be preloaded into an uninstrumented program).
+if(TARGET hvg_python AND NOT HVG_TSAN)
+  set(_hvg_python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+      "HVG_SHARED_MAPS_DIR=${HVG_SHARED_MAPS_DIR}" "HVG_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "HVG_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+  if(HVG_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE _hvg_asan_lib OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE _hvg_stdcxx_lib OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _hvg_python_env "LD_PRELOAD=${_hvg_asan_lib} ${_hvg_stdcxx_lib}"
+         "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1"
+         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan-python.supp:print_suppressions=0")
+  endif()
+  add_test(NAME python_tests
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 600
+                                               ENVIRONMENT "${_hvg_python_env}")
+endif()
 # docs/benchmarks.md's tables are those scripts/plot_bench.py computes from the run the page names.
 add_test(NAME benchmarks_doc
          COMMAND ${HVG_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/plot_bench.py

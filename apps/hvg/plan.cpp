@@ -56,7 +56,7 @@ int runPlan(const PlanArgs& a) {
   const Vertex goal = queryEnd(robot, "--goal", a.goal, a.goalWorld, &world);
 
   std::unique_ptr<GridSearch> search = makePlanner(a.planner, grid, a.weight);
-  PostProcessor post(a.post, a.threads, !a.svg.empty() || !a.png.empty());
+  PostStep post(a.post, a.threads, !a.svg.empty() || !a.png.empty());
   const QueryRun run = runQuery(grid, *search, post, start, goal);
   const QueryNames names{
       a.map, a.planner == "wastar" ? "wastar(w=" + exact(a.weight) + ")" : a.planner, a.post};
