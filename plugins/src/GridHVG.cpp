@@ -434,13 +434,14 @@ namespace ompl
             }
             try
             {
-                hvg::HvgResult result = engines_->run(map_->getGrid(), gridPath, stop, hvgPlus_);
-                lastStats_ = result.stats;
+                hvg::PostResult result = engines_->run(map_->getGrid(), gridPath, stop, hvgPlus_);
+                lastStats_ = result.hvg;
+                lastStats_.stopped = result.stopped;
                 if (result.path.size() < 2)
                     return gridPath;
-                lastStoppedEarly_ = result.stats.stopped;
-                lastTautened_ = !result.stats.stopped;
-                if (result.stats.stopped)
+                lastStoppedEarly_ = result.stopped;
+                lastTautened_ = !result.stopped;
+                if (result.stopped)
                     OMPL_INFORM("%s: out of time during %s; returning %s: %g m (the grid path: %g m)",
                                 getName().c_str(), method,
                                 result.path == gridPath ? "the grid path, not tautened" : "its best path so far",

@@ -137,18 +137,17 @@ namespace ompl
                 threads = count;
             }
 
-            hvg::HvgResult Engines::run(const hvg::Grid &grid, const hvg::Path &path, const hvg::StopCondition &stop,
-                                        bool usePlus)
+            hvg::PostResult Engines::run(const hvg::Grid &grid, const hvg::Path &path, const hvg::StopCondition &stop,
+                                         bool usePlus)
             {
-                if (usePlus)
+                std::unique_ptr<hvg::PostProcessor> &post = usePlus ? plus : engine;
+                if (!post)
                 {
-                    if (!plus)
-                        plus = makeHvgPlus(threads, validateInput);
-                    return plus->run(grid, path, stop);
+                    hvg::PostOptions options;
+                    options.hvg = engineOptions(threads, validateInput);
+                    post = hvg::makePostProcessor(usePlus ? "hvgplus" : "hvg", options);
                 }
-                if (!engine)
-                    engine = makeEngine(threads, validateInput);
-                return engine->run(grid, path, stop);
+                return post->run(grid, path, stop);
             }
 
             void deleteEngines(Engines *engines)

@@ -16,6 +16,7 @@
 #include "hvg/engine/hvg.h"
 #include "hvg/geometry/point.h"
 #include "hvg/post/hvg_plus.h"
+#include "hvg/post/post_processor.h"
 #include "hvg/util/stop.h"
 #include "hvg_ompl/GridMap.h"
 
@@ -54,20 +55,21 @@ namespace ompl
             /** As makeEngine(), an hvg::HvgPlus whose HVG engine has the same options. */
             std::unique_ptr<hvg::HvgPlus> makeHvgPlus(unsigned threads, bool validateInput);
 
-            /** The post-processing engines of one simplifier or planner, made on first use. */
+            /** The post-processors of one simplifier or planner (hvg::makePostProcessor), made on
+                first use. */
             struct Engines
             {
                 bool validateInput{true};
                 unsigned threads{1};
-                std::unique_ptr<hvg::HvgEngine> engine;
-                std::unique_ptr<hvg::HvgPlus> plus;
+                std::unique_ptr<hvg::PostProcessor> engine;  // "hvg"
+                std::unique_ptr<hvg::PostProcessor> plus;    // "hvgplus"
 
                 /** checkThreads(caller, count), then forgets the engines made with another count. */
                 void setThreads(const std::string &caller, unsigned count);
 
                 /** The one switch between the post-processors: HVG, or hvgplus if \e usePlus. */
-                hvg::HvgResult run(const hvg::Grid &grid, const hvg::Path &path, const hvg::StopCondition &stop,
-                                   bool usePlus);
+                hvg::PostResult run(const hvg::Grid &grid, const hvg::Path &path, const hvg::StopCondition &stop,
+                                    bool usePlus);
             };
 
             /** Deletes an Engines (for the classes whose headers only declare it). */

@@ -116,7 +116,7 @@ namespace ompl
                 return false;
             }
 
-            hvg::HvgResult result;
+            hvg::PostResult result;
             try
             {
                 result = engines_->run(grid, input, stop, plus);
@@ -126,8 +126,9 @@ namespace ompl
                 OMPL_WARN("HVGPathSimplifier: the engine refused the path, which is left as it is: %s", e.what());
                 return false;
             }
-            lastStats_ = result.stats;
-            if ((result.stats.returnedInput && !plus) || result.path.size() < 2 || result.path == input)
+            lastStats_ = result.hvg;
+            lastStats_.stopped = result.stopped;
+            if ((result.hvg.returnedInput && !plus) || result.path.size() < 2 || result.path == input)
                 return false;
 
             const hvg::PathCheck after = base::gridsupport::writeCellPath(*map, *si_, path, result.path, removed);
