@@ -74,7 +74,7 @@ Batch readBatch(const ScenArgs& a, const RobotMap& robot) {
   Batch b;
   b.scen = a.scen;
   b.scenario = readScenario(a.scen);
-  checkScenario(b.scenario, robot.original, a.scen);
+  checkScenarioOnMap(b.scenario, robot, a.scen);
   const size_t limit = static_cast<size_t>(a.limit);
   b.total = limit > 0 && limit < b.scenario.size() ? limit : b.scenario.size();
   for (size_t i = 0; i < b.total; ++i) {
@@ -251,8 +251,14 @@ void addScenCommand(CLI::App& app, Action* action) {
       "scen",
       "Run every query of a MovingAI scenario (start and goal: the top-left corner of "
       "each scenario cell, the lattice vertex (x, y)).");
-  sub->add_option("--map", args->map, "MovingAI .map file")->required();
-  sub->add_option("--scen", args->scen, "MovingAI .scen file for the map")->required();
+  sub->add_option("--map", args->map,
+                  "Map file: MovingAI .map or PNG/PGM/PPM image (y down from the top row), or ROS "
+                  "map_server map.yaml (y up from the bottom row, as ROS)")
+      ->required();
+  sub->add_option("--scen", args->scen,
+                  "MovingAI .scen file for the map; its cells (x, y) are used as they are, so a "
+                  "scenario written for an image (y down) is flipped on the image's map.yaml")
+      ->required();
   addMethodOptions(sub, args.get());
   sub->add_option("--jobs", args->jobs,
                   "Queries planned at once, each job with its own search and post-processor "

@@ -5,6 +5,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
+#include <ompl/util/String.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,7 @@
 #include <string>
 #include <utility>
 
-#include "hvg_ompl/GridValidityChecker.h"
+#include "GridSupport.h"
 
 namespace ompl
 {
@@ -28,6 +29,32 @@ namespace ompl
                 throw Exception("GridMap: the origin must be finite");
             if (grid_.empty())
                 throw Exception("GridMap: the grid is empty");
+            snapTolerance_ = frameTolerance(grid_.width(), grid_.height(), originX, originY, resolution);
+            if (!(snapTolerance_ <= MAX_FRAME_TOLERANCE))
+                throw Exception(
+                    "GridMap: the frame is too far from the world origin for its resolution: at " +
+                    ompl::toString(farthestCoordinate(grid_.width(), grid_.height(), originX, originY, resolution)) +
+                    " m, doubles are " + ompl::toString(snapTolerance_) + " cells of " + ompl::toString(resolution) +
+                    " m apart (at most " + ompl::toString(MAX_FRAME_TOLERANCE) +
+                    " allowed); move the origin nearer to the map or use coarser cells");
+        }
+
+        double GridMap::farthestCoordinate(int width, int height, double originX, double originY, double resolution)
+        {
+            const double x1 = originX + width * resolution;
+            const double y1 = originY + height * resolution;
+            return std::max({std::fabs(originX), std::fabs(originY), std::fabs(x1), std::fabs(y1)});
+        }
+
+        double GridMap::frameTolerance(int width, int height, double originX, double originY, double resolution)
+        {
+            // The conversions' rounding, in cells: the spacing of doubles at the farthest world
+            // coordinate, plus the division's relative error at the farthest cell coordinate.
+            const double far = farthestCoordinate(width, height, originX, originY, resolution);
+            const double spacing = std::nextafter(far, std::numeric_limits<double>::infinity()) - far;
+            const double cells = std::max(width, height);
+            const double rounding = spacing / resolution + cells * std::numeric_limits<double>::epsilon();
+            return std::max(MIN_SNAP_TOLERANCE, 4.0 * rounding);
         }
 
         void GridMap::setSnapTolerance(double tolerance)
@@ -72,13 +99,136 @@ namespace ompl
             y = toWorldCoordinate(p.y, originY_);
         }
 
-        bool GridMap::isSupportedSpace(const StateSpace *space)
+        namespace
+        {
+            // Probe motions inside the space's x-y bounds (a unit square if they are empty): from
+            // the centre sideways, straight ahead turning nearly round, and backwards at an angle.
+            struct Probe
+            {
+                double x0, y0, yaw0, x1, y1, yaw1;
+            };
+
+            std::vector<Probe> probes(const RealVectorBounds &bounds)
+            {
+                double cx = 0.0;
+                double cy = 0.0;
+                double h = 1.0;
+                if (bounds.low.size() >= 2 && bounds.high.size() >= 2)
+                {
+                    const double w = bounds.high[0] - bounds.low[0];
+                    const double d = bounds.high[1] - bounds.low[1];
+                    if (std::isfinite(w) && std::isfinite(d) && w > 0.0 && d > 0.0)
+                    {
+                        cx = bounds.low[0] + w / 2;
+                        cy = bounds.low[1] + d / 2;
+                        h = std::min(w, d) / 4;
+                    }
+                }
+                return {{cx, cy, 0.0, cx, cy + h, 0.0},
+                        {cx, cy, 0.0, cx + h, cy, 3.0},
+                        {cx, cy, 0.5, cx - h, cy + h / 2, 1.5}};
+            }
+
+            // "" if the space's own interpolate() follows the straight x-y segment and its
+            // distance() is that of Base (the class whose interpolation is straight) on every probe,
+            // else which of the two differs. Base::interpolate is called without virtual dispatch.
+            template <class Base, class Set, class XY>
+            std::string curvedMotions(const Base *space, const char *baseName, const RealVectorBounds &bounds, Set set,
+                                      XY xy)
+            {
+                State *a = space->allocState();
+                State *b = space->allocState();
+                State *own = space->allocState();
+                State *straight = space->allocState();
+                std::string why;
+                for (const Probe &p : probes(bounds))
+                {
+                    set(a, p.x0, p.y0, p.yaw0);
+                    set(b, p.x1, p.y1, p.yaw1);
+                    const double scale = std::hypot(p.x1 - p.x0, p.y1 - p.y0) + std::fabs(p.x0) + std::fabs(p.y0);
+                    const double d = space->distance(a, b);
+                    const double base = space->Base::distance(a, b);
+                    if (!(std::fabs(d - base) <= 1e-9 * std::max(1.0, std::fabs(base))))
+                        why = std::string("its distance() is not its base class ") + baseName + "'s";
+                    for (const double t : {0.25, 0.5, 0.75})
+                    {
+                        space->interpolate(a, b, t, own);
+                        space->Base::interpolate(a, b, t, straight);
+                        const auto [ox, oy] = xy(own);
+                        const auto [sx, sy] = xy(straight);
+                        if (!(std::hypot(ox - sx, oy - sy) <= 1e-9 * scale))
+                            why = "its interpolate() leaves the straight x-y segment between two states";
+                    }
+                }
+                for (State *s : {a, b, own, straight})
+                    space->freeState(s);
+                return why;
+            }
+        }  // namespace
+
+        std::string GridMap::whyUnsupported(const StateSpace *space)
         {
             if (space == nullptr)
-                return false;
-            if (space->getType() == STATE_SPACE_SE2)
+                return "there is no state space";
+            const std::string name = "state space '" + space->getName() + "'";
+            std::string curved;
+            if (const auto *se2 = dynamic_cast<const SE2StateSpace *>(space))
+            {
+                curved = curvedMotions<SE2StateSpace>(
+                    se2, "SE2StateSpace", se2->getBounds(),
+                    [](State *s, double x, double y, double yaw)
+                    {
+                        s->as<SE2StateSpace::StateType>()->setXY(x, y);
+                        s->as<SE2StateSpace::StateType>()->setYaw(yaw);
+                    },
+                    [](const State *s)
+                    {
+                        const auto *q = s->as<SE2StateSpace::StateType>();
+                        return std::pair<double, double>(q->getX(), q->getY());
+                    });
+            }
+            else if (const auto *rv = dynamic_cast<const RealVectorStateSpace *>(space);
+                     rv != nullptr && rv->getDimension() >= 2)
+            {
+                curved = curvedMotions<RealVectorStateSpace>(
+                    rv, "RealVectorStateSpace", rv->getBounds(),
+                    [rv](State *s, double x, double y, double)
+                    {
+                        auto *q = s->as<RealVectorStateSpace::StateType>();
+                        for (unsigned k = 0; k < rv->getDimension(); ++k)
+                            q->values[k] = 0.0;
+                        q->values[0] = x;
+                        q->values[1] = y;
+                    },
+                    [](const State *s)
+                    {
+                        const auto *q = s->as<RealVectorStateSpace::StateType>();
+                        return std::pair<double, double>(q->values[0], q->values[1]);
+                    });
+            }
+            else
+                return name + " is neither RealVector (dimension >= 2) nor SE2";
+            if (curved.empty())
+                return "";
+            return name + " is car-like: " + curved +
+                   " (as Dubins and Reeds-Shepp spaces do). The grid's motion validator, hvg() and GridHVG "
+                   "check and write straight segments, which such a robot cannot drive. Plan in an "
+                   "SE2StateSpace or RealVectorStateSpace(2) for a holonomic robot (og::HVGPathSimplifier "
+                   "tautens holonomic paths); a car needs its own steering: a GridValidityChecker with OMPL's "
+                   "DubinsMotionValidator or ReedsSheppMotionValidator checks states along its curves";
+        }
+
+        bool GridMap::isSupportedSpace(const StateSpace *space)
+        {
+            return whyUnsupported(space).empty();
+        }
+
+        bool GridMap::readsPoints(const StateSpace *space)
+        {
+            if (dynamic_cast<const SE2StateSpace *>(space) != nullptr)
                 return true;
-            return space->getType() == STATE_SPACE_REAL_VECTOR && space->getDimension() >= 2;
+            const auto *rv = dynamic_cast<const RealVectorStateSpace *>(space);
+            return rv != nullptr && rv->getDimension() >= 2;
         }
 
         hvg::Point GridMap::cellPoint(const StateSpace *space, const State *state) const
@@ -259,100 +409,27 @@ namespace ompl
             return map;
         }
 
-        // ---- Shared by HVGPathSimplifier and GridHVG: writing cell paths, map, engine ----
-
-        void GridMap::interpolateOtherCoordinates(const StateSpace *space, geometric::PathGeometric &path) const
-        {
-            if (space->getType() != STATE_SPACE_REAL_VECTOR || space->getDimension() <= 2 || path.getStateCount() < 3)
-                return;
-            std::vector<State *> &states = path.getStates();
-            const std::size_t n = states.size();
-            std::vector<double> along(n, 0.0);
-            for (std::size_t i = 1; i < n; ++i)
-            {
-                const auto *a = states[i - 1]->as<RealVectorStateSpace::StateType>();
-                const auto *b = states[i]->as<RealVectorStateSpace::StateType>();
-                along[i] = along[i - 1] + std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]);
-            }
-            const auto *first = states.front()->as<RealVectorStateSpace::StateType>();
-            const auto *last = states.back()->as<RealVectorStateSpace::StateType>();
-            for (std::size_t i = 1; i + 1 < n; ++i)
-            {
-                const double f =
-                    along.back() > 0.0 ? along[i] / along.back() : static_cast<double>(i) / static_cast<double>(n - 1);
-                auto *s = states[i]->as<RealVectorStateSpace::StateType>();
-                for (unsigned k = 2; k < space->getDimension(); ++k)
-                    s->values[k] = first->values[k] + f * (last->values[k] - first->values[k]);
-            }
-        }
+        // ---- Deprecated forwarders to the plugin's private support (GridSupport.h).
 
         hvg::PathCheck GridMap::writeCellPath(const SpaceInformation &si, geometric::PathGeometric &path,
                                               const std::vector<hvg::Point> &cells, std::vector<State *> &removed) const
         {
-            if (path.getStateCount() < 2 || cells.size() < 2)
-                throw Exception("GridMap::writeCellPath: the path and the cell path need two points or more");
-            const StateSpace *space = si.getStateSpace().get();
-            std::vector<State *> &states = path.getStates();
-            std::vector<State *> written;
-            written.reserve(cells.size());
-            written.push_back(states.front());
-            for (std::size_t i = 1; i + 1 < cells.size(); ++i)
-            {
-                State *s = si.allocState();
-                si.copyState(s, states.front());  // defined coordinates beyond x and y, and yaw
-                setCellPoint(space, s, cells[i]);
-                written.push_back(s);
-            }
-            written.push_back(states.back());
-
-            std::vector<State *> old;
-            old.swap(states);
-            states = written;
-            interpolateOtherCoordinates(space, path);
-            assignYaw(space, path);
-            hvg::PathCheck check = hvg::validatePath(grid_, cellPath(path));
-            if (!check.valid())
-            {
-                for (std::size_t i = 1; i + 1 < written.size(); ++i)
-                    si.freeState(written[i]);
-                states.swap(old);
-                return check;
-            }
-            removed.insert(removed.end(), old.begin() + 1, old.end() - 1);
-            return check;
+            return gridsupport::writeCellPath(*this, si, path, cells, removed);
         }
 
         GridMapPtr GridMap::find(const GridMapPtr &given, const SpaceInformation &si)
         {
-            if (given)
-                return given;
-            auto checker = std::dynamic_pointer_cast<GridValidityChecker>(si.getStateValidityChecker());
-            return checker ? checker->getGridMap() : nullptr;
+            return gridsupport::findMap(given, si);
         }
-
-        namespace
-        {
-            hvg::HvgOptions engineOptions(const char *caller, unsigned threads, bool validateInput)
-            {
-                if (threads > GridMap::MAX_THREADS)
-                    throw Exception(std::string(caller) + ": " + std::to_string(threads) +
-                                    " threads requested; the range is 0 (one per hardware thread) to " +
-                                    std::to_string(GridMap::MAX_THREADS));
-                hvg::HvgOptions options;
-                options.threads = threads;
-                options.validateInput = validateInput;
-                return options;
-            }
-        }  // namespace
 
         std::unique_ptr<hvg::HvgEngine> GridMap::makeEngine(unsigned threads, bool validateInput)
         {
-            return std::make_unique<hvg::HvgEngine>(engineOptions("GridMap::makeEngine", threads, validateInput));
+            return gridsupport::makeEngine(threads, validateInput);
         }
 
         std::unique_ptr<hvg::HvgPlus> GridMap::makeHvgPlus(unsigned threads, bool validateInput)
         {
-            return std::make_unique<hvg::HvgPlus>(engineOptions("GridMap::makeHvgPlus", threads, validateInput));
+            return gridsupport::makeHvgPlus(threads, validateInput);
         }
     }  // namespace base
 }  // namespace ompl

@@ -12,6 +12,8 @@
 #include "hvg/geometry/length.h"
 #include "hvg/util/error.h"
 
+#include "GridSupport.h"
+
 namespace ompl
 {
     namespace geometric
@@ -24,23 +26,22 @@ namespace ompl
 
         HVGPathSimplifier::~HVGPathSimplifier() = default;
 
+        std::shared_ptr<base::gridsupport::Engines> HVGPathSimplifier::newEngines()
+        {
+            auto engines = std::make_shared<base::gridsupport::Engines>();
+            engines->validateInput = false;  // tauten() validates, with its own message
+            return engines;
+        }
+
         void HVGPathSimplifier::setThreads(unsigned threads)
         {
-            if (threads > base::GridMap::MAX_THREADS)
-                throw Exception("HVGPathSimplifier: " + std::to_string(threads) +
-                                " threads requested; the range is 0 (one per hardware thread) to " +
-                                std::to_string(base::GridMap::MAX_THREADS));
-            if (threads != threads_)
-            {
-                engine_.reset();
-                plus_.reset();
-            }
+            engines_->setThreads("HVGPathSimplifier", threads);
             threads_ = threads;
         }
 
         base::GridMapPtr HVGPathSimplifier::getGridMap() const
         {
-            return base::GridMap::find(map_, *si_);
+            return base::gridsupport::findMap(map_, *si_);
         }
 
         void HVGPathSimplifier::release(std::vector<base::State *> &states, bool free) const
@@ -53,21 +54,34 @@ namespace ompl
 
         bool HVGPathSimplifier::hvg(PathGeometric &path)
         {
-            std::vector<base::State *> removed;
-            const bool changed = tauten(path, removed);
-            release(removed, freeStates());
-            return changed;
+            return tautenAndRelease(path, false, {});
+        }
+
+        bool HVGPathSimplifier::hvg(PathGeometric &path, const base::PlannerTerminationCondition &ptc)
+        {
+            return tautenAndRelease(path, false, base::gridsupport::stopWhen(ptc));
         }
 
         bool HVGPathSimplifier::hvgPlus(PathGeometric &path)
         {
+            return tautenAndRelease(path, true, {});
+        }
+
+        bool HVGPathSimplifier::hvgPlus(PathGeometric &path, const base::PlannerTerminationCondition &ptc)
+        {
+            return tautenAndRelease(path, true, base::gridsupport::stopWhen(ptc));
+        }
+
+        bool HVGPathSimplifier::tautenAndRelease(PathGeometric &path, bool plus, const hvg::StopCondition &stop)
+        {
             std::vector<base::State *> removed;
-            const bool changed = tauten(path, removed, true);
+            const bool changed = tauten(path, removed, plus, stop);
             release(removed, freeStates());
             return changed;
         }
 
-        bool HVGPathSimplifier::tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus)
+        bool HVGPathSimplifier::tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus,
+                                       const hvg::StopCondition &stop)
         {
             const base::GridMapPtr map = getGridMap();
             if (!map)
@@ -78,14 +92,15 @@ namespace ompl
                 return false;
             }
             const base::StateSpace *space = si_->getStateSpace().get();
-            if (!base::GridMap::isSupportedSpace(space))
+            if (!base::GridMap::readsPoints(space))
             {
-                OMPL_WARN(
-                    "HVGPathSimplifier: state space '%s' is neither RealVector (dimension >= 2) nor SE2; "
-                    "the path is left as it is",
-                    space->getName().c_str());
+                OMPL_WARN("HVGPathSimplifier: %s; the path is left as it is",
+                          base::GridMap::whyUnsupported(space).c_str());
                 return false;
             }
+            const std::string why = base::GridMap::whyUnsupported(space);
+            if (!why.empty())
+                throw Exception("HVGPathSimplifier: " + why);
             if (path.getStateCount() < 2)
                 return false;
 
@@ -101,25 +116,22 @@ namespace ompl
                 return false;
             }
 
-            if (!engine_ && !plus)
-                engine_ = base::GridMap::makeEngine(threads_, false);  // validated above, with the message
-            if (!plus_ && plus)
-                plus_ = base::GridMap::makeHvgPlus(threads_, false);  // validated above, with the message
-            hvg::HvgResult result;
+            hvg::PostResult result;
             try
             {
-                result = plus ? plus_->run(grid, input) : engine_->run(grid, input);
+                result = engines_->run(grid, input, stop, plus);
             }
             catch (const hvg::Error &e)
             {
                 OMPL_WARN("HVGPathSimplifier: the engine refused the path, which is left as it is: %s", e.what());
                 return false;
             }
-            lastStats_ = result.stats;
-            if ((result.stats.returnedInput && !plus) || result.path.size() < 2 || result.path == input)
+            lastStats_ = result.hvg;
+            lastStats_.stopped = result.stopped;
+            if ((result.hvg.returnedInput && !plus) || result.path.size() < 2 || result.path == input)
                 return false;
 
-            const hvg::PathCheck after = map->writeCellPath(*si_, path, result.path, removed);
+            const hvg::PathCheck after = base::gridsupport::writeCellPath(*map, *si_, path, result.path, removed);
             if (!after.valid())
             {
                 OMPL_WARN(
@@ -133,52 +145,75 @@ namespace ompl
 
         bool HVGPathSimplifier::hvgWithShortcuts(PathGeometric &path)
         {
+            return withShortcuts(path, nullptr);
+        }
+
+        bool HVGPathSimplifier::hvgWithShortcuts(PathGeometric &path, const base::PlannerTerminationCondition &ptc)
+        {
+            return withShortcuts(path, &ptc);
+        }
+
+        bool HVGPathSimplifier::withShortcuts(PathGeometric &path, const base::PlannerTerminationCondition *ptc)
+        {
             const base::GridMapPtr map = getGridMap();
-            if (!map || path.getStateCount() < 2)
-                return hvg(path);
-            // Lengths are compared exactly on the cell-frame polylines (hvg::isNotLonger).
-            const hvg::Path input = map->cellPath(path);
-            if (!hvg::validatePath(map->getGrid(), input).valid())
-                return hvg(path);  // warns and leaves it
+            const hvg::Path input = map && path.getStateCount() >= 2 ? map->cellPath(path) : hvg::Path{};
+            if (input.empty() || !hvg::validatePath(map->getGrid(), input).valid())
+                return ptc ? hvg(path, *ptc) : hvg(path);  // warns and leaves it
+            const hvg::StopCondition stop = ptc ? base::gridsupport::stopWhen(*ptc) : hvg::StopCondition{};
 
             // Two candidates, on copies that own their states: the removed ones are always freed.
+            // Lengths are compared exactly on the cell-frame polylines (hvg::isNotLonger).
             std::vector<base::State *> removed;
             PathGeometric taut(path);
-            tauten(taut, removed);
+            tauten(taut, removed, false, stop);
             release(removed, true);
             const hvg::HvgStats tautStats = lastStats_;
             const hvg::Path tautCells = map->cellPath(taut);
 
             PathGeometric shortcut(path);
-            const bool userFrees = freeStates();
-            freeStates(true);
-            simplifyMax(shortcut);
-            freeStates(userFrees);
-            hvg::Path shortcutCells = map->cellPath(shortcut);
+            hvg::Path shortcutCells;
             bool useShortcut = false;
-            if (hvg::validatePath(map->getGrid(), shortcutCells).valid())
+            if (!stop())
             {
-                tauten(shortcut, removed);
-                release(removed, true);
-                shortcutCells = map->cellPath(shortcut);
-                useShortcut = hvg::isNotLonger(shortcutCells, tautCells);
+                const bool userFrees = freeStates();
+                freeStates(true);
+                if (ptc)
+                    simplify(shortcut, *ptc, false);
+                else
+                    simplifyMax(shortcut);
+                freeStates(userFrees);
+                if (hvg::validatePath(map->getGrid(), map->cellPath(shortcut)).valid())
+                {
+                    tauten(shortcut, removed, false, stop);
+                    release(removed, true);
+                    shortcutCells = map->cellPath(shortcut);
+                    useShortcut = hvg::isNotLonger(shortcutCells, tautCells);
+                }
             }
             if (!useShortcut)
                 lastStats_ = tautStats;
-            const PathGeometric &best = useShortcut ? shortcut : taut;
+            lastStats_.stopped = lastStats_.stopped || stop.stopped();
             const hvg::Path &bestCells = useShortcut ? shortcutCells : tautCells;
             if (bestCells == input || !hvg::isNotLonger(bestCells, input))
                 return false;
+            adopt(path, useShortcut ? shortcut : taut, removed);
+            release(removed, freeStates());
+            return true;
+        }
 
-            // Into the user's path: its first state object is kept, as by hvg(), and so is the last
-            // unless simplifyMax moved to another goal state (with a GoalSampleableRegion).
+        void HVGPathSimplifier::adopt(PathGeometric &path, const PathGeometric &best,
+                                      std::vector<base::State *> &removed) const
+        {
+            // The first state object is kept, as by hvg(), and so is the last unless simplify()
+            // moved to another goal state (with a GoalSampleableRegion).
             std::vector<base::State *> &states = path.getStates();
-            if (!si_->equalStates(states.back(), best.getState(static_cast<unsigned int>(best.getStateCount() - 1))))
+            const std::size_t n = best.getStateCount();
+            const base::State *last = best.getState(static_cast<unsigned int>(n - 1));
+            if (!si_->equalStates(states.back(), last))
             {
                 removed.push_back(states.back());
-                states.back() = si_->cloneState(best.getState(static_cast<unsigned int>(best.getStateCount() - 1)));
+                states.back() = si_->cloneState(last);
             }
-            const std::size_t n = best.getStateCount();
             for (std::size_t i = 1; i + 1 < states.size(); ++i)
                 removed.push_back(states[i]);
             std::vector<base::State *> written;
@@ -188,8 +223,6 @@ namespace ompl
                 written.push_back(si_->cloneState(best.getState(static_cast<unsigned int>(i))));
             written.push_back(states.back());
             states.swap(written);
-            release(removed, freeStates());
-            return true;
         }
 
         bool simplifySolutionWithHVG(SimpleSetup &ss, const base::GridMapPtr &map, hvg::HvgStats *stats)
