@@ -6,6 +6,7 @@
 function(hvg_add_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS;DEPENDS;DEFINITIONS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  hvg_record_test_sources(${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} hvg::hvg hvg_test_support GTest::gtest
                                         GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HVG_SHARED_MAPS_DIR="${HVG_SHARED_MAPS_DIR}"
@@ -21,9 +22,21 @@ function(hvg_add_test name)
 endfunction()
 set(HVG_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Every *_test.cpp under test/ is built by a target, or named by hvg_test_not_built() where this
+# configuration leaves it out; the ctest test_sources_built fails on one that is neither.
+function(hvg_record_test_sources)
+  foreach(source ${ARGN})
+    get_filename_component(path ${source} ABSOLUTE)
+    set_property(GLOBAL APPEND PROPERTY HVG_TEST_SOURCES ${path})
+  endforeach()
+endfunction()
+function(hvg_test_not_built)
+  hvg_record_test_sources(${ARGN})
+endfunction()
+
 add_subdirectory(support)
 
-foreach(t grid_test lattice_moves_test random_map_test)
+foreach(t grid_limits_test grid_test lattice_moves_test random_map_test)
   hvg_add_test(${t} LABEL domain SOURCES domain/${t}.cpp)
 endforeach()
 # The exact clearance check of the robot-map tests (test/support/clearance.h) needs CGAL.
@@ -31,8 +44,8 @@ hvg_add_test(inflate_test LABEL domain SOURCES domain/inflate_test.cpp LIBS CGAL
 foreach(t length_test line_of_sight_brute_test line_of_sight_test path_validator_test)
   hvg_add_test(${t} LABEL geometry SOURCES geometry/${t}.cpp LIBS CGAL::CGAL)
 endforeach()
-foreach(t bundled_data_test image_test movingai_test reader_fuzz_test ros_map_test
-          shared_maps_test)
+foreach(t bundled_data_test image_test movingai_test reader_fuzz_test reader_limits_test
+          ros_map_test scenario_scale_test shared_maps_test)
   hvg_add_test(${t} LABEL io SOURCES io/${t}.cpp)
 endforeach()
 foreach(t anya_test astar_test baselines_shared_maps_test jps_test lattice_test map_edit_test
@@ -57,6 +70,9 @@ if(HVG_BUILD_OMPL)
   endforeach()
   hvg_add_test(robot_map_test LABEL plugins SOURCES plugins/robot_map_test.cpp
                LIBS hvg::ompl CGAL::CGAL)
+else()
+  hvg_test_not_built(plugins/grid_hvg_planner_test.cpp plugins/grid_validity_test.cpp
+                     plugins/hvg_path_simplifier_test.cpp plugins/robot_map_test.cpp)
 endif()
 
 if(HVG_BUILD_DEMOS)
@@ -67,6 +83,8 @@ if(HVG_BUILD_DEMOS)
                DEPENDS hvg_cli DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(render_test LABEL demos SOURCES demos/render_test.cpp
                LIBS hvg_render PkgConfig::CAIRO)
+else()
+  hvg_test_not_built(demos/cli_test.cpp demos/cli_robot_test.cpp demos/render_test.cpp)
 endif()
 
 add_subdirectory(install)
@@ -83,4 +101,18 @@ add_test(NAME plot_bench_test
 set_tests_properties(plot_bench_test PROPERTIES LABELS bench)
 if(TARGET hvg_bench_support)
   hvg_add_test(homology_test LABEL bench SOURCES bench/homology_test.cpp LIBS hvg_bench_support)
+else()
+  hvg_test_not_built(bench/homology_test.cpp)
 endif()
+
+# Fails listing any test/**/*_test.cpp that no target builds (globbed when the test runs, so a
+# file added since the last configure counts too).
+get_property(hvg_test_sources GLOBAL PROPERTY HVG_TEST_SOURCES)
+list(REMOVE_DUPLICATES hvg_test_sources)
+string(REPLACE ";" "\n" hvg_test_sources_text "${hvg_test_sources}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_sources_built.txt "${hvg_test_sources_text}\n")
+add_test(NAME test_sources_built
+         COMMAND ${CMAKE_COMMAND} -DTEST_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                 -DLIST=${CMAKE_CURRENT_BINARY_DIR}/test_sources_built.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_sources.cmake)
+set_tests_properties(test_sources_built PROPERTIES LABELS build)
