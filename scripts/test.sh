@@ -2,7 +2,8 @@
 # The README's test command, and all that CI (.ci/run) does. In order:
 #   1. installs what is missing, builds everything (Release, build/) and runs the whole suite;
 #   2. AddressSanitizer + UndefinedBehaviorSanitizer: builds only the tests and bin/hvg (build-asan/,
-#      -O1) and runs the suite, minus the tests named in SANITIZER_SKIP below;
+#      -O1) and runs the suite, minus the tests named in SANITIZER_SKIP below and those labelled
+#      "resource" (they set address-space limits that a sanitizer runtime cannot live with);
 #   3. ThreadSanitizer on the thread pool, engine, plugin and concurrency tests (scripts/tsan.sh);
 #   4. the static checks (scripts/check.sh: clang-format and clang-tidy).
 # Prints every suite's ctest summary and exits non-zero if any step failed (all steps run).
@@ -50,7 +51,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$ROOT/test/sanitizers/lsan.supp:print_suppressions=0"
 if [ "$asan_ok" = 1 ]; then
   (cd "$ASAN_BUILD" && ctest --output-on-failure --parallel "$JOBS" --timeout 900 \
-    -E "$SANITIZER_SKIP") 2>&1 | tee "$LOGS/asan.log" || failed+=("ASan+UBSan suite")
+    -E "$SANITIZER_SKIP" -LE resource) 2>&1 | tee "$LOGS/asan.log" || failed+=("ASan+UBSan suite")
 else
   echo "ASan+UBSan build failed" >"$LOGS/asan.log"
   failed+=("ASan+UBSan build")

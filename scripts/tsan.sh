@@ -23,6 +23,7 @@ fi
 # Only the targets above are built; the others' tests show up as *_NOT_BUILT and are skipped.
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 cd "$BUILD"
-# The docs' programs, doxygen and the install round trip are not built (or not threaded) here.
+# The docs' programs, doxygen and the install round trip are not built (or not threaded) here;
+# the "resource" tests set address-space limits that the TSan runtime cannot live with.
 ctest --output-on-failure --parallel "$(nproc)" --timeout 900 \
-  -E 'NOT_BUILT|^example_|^doc$|^outside_projects$' 2>&1 | tee "$LOG"
+  -E 'NOT_BUILT|^example_|^doc$|^outside_projects$' -LE resource 2>&1 | tee "$LOG"

@@ -1,10 +1,13 @@
 # The GoogleTest suite: one executable a *_test.cpp, ctest label = its folder (ctest -L geometry).
 
-# hvg_add_test(<name> LABEL <label> SOURCES <files> [LIBS <targets>] [DEPENDS <targets>]
+# hvg_add_test(<name> LABEL <labels> SOURCES <files> [LIBS <targets>] [DEPENDS <targets>]
 #              [DEFINITIONS <defs>]): a test program linked with GoogleTest and hvg_test_support,
-# its cases discovered by ctest. Used by test/exact and test/property too.
+# its cases discovered by ctest. Used by test/exact and test/property too. The first label is
+# the folder; "resource" marks tests that set resource limits in a child process (thread
+# creation, address space, peak memory): the sanitizer runs skip them (ctest -LE resource), as
+# sanitizer runtimes reserve far more address space than the limits leave.
 function(hvg_add_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS;DEPENDS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(T "" "" "LABEL;SOURCES;LIBS;DEPENDS;DEFINITIONS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   hvg_record_test_sources(${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} hvg::hvg hvg_test_support GTest::gtest
@@ -18,7 +21,12 @@ function(hvg_add_test name)
     add_dependencies(${name} ${T_DEPENDS})
   endif()
   hvg_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${T_LABEL})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_LIST ${name}_cases)
+  # The labels are set after discovery (gtest_discover_tests' PROPERTIES cannot carry a list).
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_file}
+       "if(${name}_cases)\n  set_tests_properties(\${${name}_cases} PROPERTIES LABELS \"${T_LABEL}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()
 set(HVG_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -56,6 +64,7 @@ foreach(t greedy_test hvg_test string_pull_test thread_pool_test)
   hvg_add_test(${t} LABEL post SOURCES post/${t}.cpp)
 endforeach()
 hvg_add_test(stop_test LABEL util SOURCES util/stop_test.cpp)
+hvg_add_test(thread_pool_limits_test LABEL util resource SOURCES util/thread_pool_limits_test.cpp)
 foreach(t pool_lifetime_test shared_engine_test shared_grid_test)
   hvg_add_test(${t} LABEL concurrency SOURCES concurrency/${t}.cpp)
 endforeach()
@@ -81,10 +90,13 @@ if(HVG_BUILD_DEMOS)
                DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(cli_robot_test LABEL demos SOURCES demos/cli_robot_test.cpp LIBS CGAL::CGAL
                DEPENDS hvg_cli DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
+  hvg_add_test(cli_limits_test LABEL demos resource SOURCES demos/cli_limits_test.cpp
+               DEPENDS hvg_cli DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(render_test LABEL demos SOURCES demos/render_test.cpp
                LIBS hvg_render PkgConfig::CAIRO)
 else()
-  hvg_test_not_built(demos/cli_test.cpp demos/cli_robot_test.cpp demos/render_test.cpp)
+  hvg_test_not_built(demos/cli_test.cpp demos/cli_robot_test.cpp demos/cli_limits_test.cpp
+                     demos/render_test.cpp)
 endif()
 
 add_subdirectory(install)

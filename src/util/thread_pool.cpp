@@ -1,5 +1,9 @@
 #include "hvg/util/thread_pool.h"
 
+#include <string>
+
+#include "hvg/util/error.h"
+
 namespace hvg {
 
 namespace {
@@ -11,17 +15,33 @@ ThreadPool::ThreadPool(unsigned threads) {
   if (threads == 0) threads = std::thread::hardware_concurrency();
   if (threads == 0) threads = 1;
   workers_.reserve(threads - 1);
-  for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this] { workerLoop(); });
+  try {
+    for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this] { workerLoop(); });
+  } catch (const std::exception& e) {
+    // The workers that started wait on wake_: they must be stopped and joined before the
+    // members they use are destroyed.
+    const size_t started = workers_.size() + 1;
+    stopWorkers();
+    throw Error("thread pool: only " + std::to_string(started) + " of the " +
+                std::to_string(threads) + " threads asked for could be started (the caller and " +
+                std::to_string(started - 1) + " workers; the next failed: " + e.what() +
+                "); ask for fewer threads");
+  }
 }
 
 ThreadPool::~ThreadPool() {
   std::lock_guard<std::mutex> call(callMutex_);
+  stopWorkers();
+}
+
+void ThreadPool::stopWorkers() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
   wake_.notify_all();
   for (std::thread& t : workers_) t.join();
+  workers_.clear();
 }
 
 void ThreadPool::workerLoop() {

@@ -1,6 +1,7 @@
 // The thread pool's edges (docs/concurrency.md): an exception of any type inside a task reaches
-// the caller and leaves the pool usable; a pool destroyed while idle (workers asleep), right
-// after a job (workers still spinning) and while another thread's parallelFor is running.
+// the caller and leaves the pool usable; a pool destroyed while idle (workers asleep on the
+// condition variable), right after a job (workers still waking for it or going back to sleep)
+// and while another thread's parallelFor is running.
 // Run under ThreadSanitizer by scripts/tsan.sh.
 #include <gtest/gtest.h>
 
@@ -56,20 +57,20 @@ TEST(PoolLifetime, DestroyedWhileIdle) {
     auto pool = std::make_unique<ThreadPool>(threads);
     std::atomic<int> sum{0};
     pool->parallelFor(0, 100, 1, [&](size_t lo, size_t) { sum += static_cast<int>(lo); });
-    // Long enough for the workers to stop spinning and sleep on the condition variable.
+    // Long enough for every worker to be back asleep on the condition variable.
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     pool.reset();
     EXPECT_EQ(sum.load(), 4950);
   }
 }
 
-TEST(PoolLifetime, DestroyedRightAfterAJobWhileWorkersSpin) {
+TEST(PoolLifetime, DestroyedRightAfterAJobWhileWorkersReturnToSleep) {
   for (int round = 0; round < 200; ++round) {
     ThreadPool pool(3);
     std::atomic<int> n{0};
     pool.parallelFor(0, 8, 1, [&](size_t, size_t) { ++n; });
     ASSERT_EQ(n.load(), 8);
-  }  // destroyed at once: workers are still spinning on the job counter
+  }  // destroyed at once: a worker may still be waking for the job or going back to sleep
 }
 
 TEST(PoolLifetime, DestroyedByAnotherThreadWhileAJobRuns) {

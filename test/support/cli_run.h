@@ -50,10 +50,25 @@ class CliFixture : public ::testing::Test {
   /// Runs bin/hvg with args in folder `in` (default: the test's folder), capturing stdout,
   /// stderr and the exit code (-1 if it did not exit normally).
   CliRun hvg(const std::vector<std::string>& args, const std::filesystem::path& in = {}) {
-    std::string cmd =
-        "cd " + quote((in.empty() ? dir_ : in).string()) + " && " + quote(HVG_BIN_DIR "/hvg");
+    return run("", args, in);
+  }
+
+  /// As hvg(), in a subshell that first runs the commands `limits` (e.g. "ulimit -v 1000000");
+  /// killed after 60 s (exit code 137) so that a hang fails the test instead of stalling it.
+  CliRun hvgUnder(const std::string& limits, const std::vector<std::string>& args) {
+    return run(limits, args, {});
+  }
+
+  std::filesystem::path dir_;
+
+ private:
+  CliRun run(const std::string& limits, const std::vector<std::string>& args,
+             const std::filesystem::path& in) {
+    std::string cmd = "cd " + quote((in.empty() ? dir_ : in).string()) + " && (";
+    if (!limits.empty()) cmd += limits + " && exec timeout -s KILL 60 ";
+    cmd += quote(HVG_BIN_DIR "/hvg");
     for (const std::string& a : args) cmd += " " + quote(a);
-    cmd += " >" + quote((dir_ / "stdout.txt").string()) + " 2>" +
+    cmd += ") >" + quote((dir_ / "stdout.txt").string()) + " 2>" +
            quote((dir_ / "stderr.txt").string());
     const int status = std::system(cmd.c_str());
     CliRun r;
@@ -62,8 +77,6 @@ class CliFixture : public ::testing::Test {
     r.err = readText(dir_ / "stderr.txt");
     return r;
   }
-
-  std::filesystem::path dir_;
 };
 
 }  // namespace hvg::test_cli

@@ -20,7 +20,9 @@ namespace hvg {
 class ThreadPool {
  public:
   /// A pool that runs parallelFor on `threads` threads in all: the caller and threads - 1
-  /// workers. 0 means std::thread::hardware_concurrency() (at least 1).
+  /// workers. 0 means std::thread::hardware_concurrency() (at least 1). Throws hvg::Error naming
+  /// how many threads could be started if the system refuses one (its limit on threads or
+  /// memory for their stacks); the workers that had started are stopped and joined first.
   explicit ThreadPool(unsigned threads = 0);
   /// Stops and joins the workers (after the running parallelFor, if any, has finished).
   ~ThreadPool();
@@ -49,6 +51,8 @@ class ThreadPool {
   };
 
   void workerLoop();
+  /// Wakes every worker to stop and joins them.
+  void stopWorkers();
   /// Takes chunks of the current job until none is left; returns when this thread is out of work.
   void work(const Job& job);
 
