@@ -31,7 +31,7 @@ std::string fmtPoint(const Point& p) {
   return os.str();
 }
 
-// Without validation the engine still refuses points it cannot index the grid with.
+// Points the engine cannot index the grid with.
 void checkInRange(const Grid& grid, const Path& path) {
   for (size_t i = 0; i < path.size(); ++i) {
     const Point& p = path[i];
@@ -86,11 +86,15 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path) {
   HvgResult r;
   r.stats.inputPoints = path.size();
   if (path.empty()) return r;
+  // The refusals in O(points) come before the validation, which walks every segment: a point
+  // outside the map (validatePath names it too) and a path over the crossing limit.
+  const double raw = detail::rawCrossings(path);
+  if (!options_.validateInput || !(raw <= static_cast<double>(detail::kMaxRawCrossings)))
+    checkInRange(grid, path);
+  detail::checkCrossingLimit(raw);
   if (options_.validateInput) {
     const PathCheck check = validatePath(grid, path);
     if (!check.valid()) throw Error("HVG input is not a valid path: " + check.message);
-  } else {
-    checkInRange(grid, path);
   }
   r.inputLength = pathLength(path);
   const Point s = path.front();

@@ -52,12 +52,24 @@ struct PathCrossings {
 };
 
 /// The most crossings (with repeats, both families) a path may have: beyond, pathCrossings
-/// throws hvg::Error (see docs/algorithm.md, "Limits").
+/// throws hvg::Error (see docs/limits.md).
 constexpr uint64_t kMaxRawCrossings = 1000000000;
 
-/// Exact crossings of a polyline (finite points inside the map's closure) with the lattice lines.
-/// Throws hvg::Error if it meets them more than kMaxRawCrossings times.
-PathCrossings pathCrossings(const Path& path);
+/// The largest bitmap (one bit per lattice position of the path's box, per family) that drops
+/// repeated crossings; larger boxes use a hash set (docs/limits.md, "HVG on long paths").
+constexpr uint64_t kMaxSeenBits = uint64_t{1} << 26;  // 8 MiB; a 2000 x 2000 box takes 1 MiB
+
+/// How often the path meets the lattice lines, both families, counted with repeats in O(points):
+/// an upper bound of the crossings pathCrossings generates (not finite if a point is not).
+double rawCrossings(const Path& path);
+/// Throws hvg::Error if raw (rawCrossings of a path) is more than kMaxRawCrossings.
+void checkCrossingLimit(double raw);
+
+/// Exact crossings of a polyline (finite points inside the map's closure) with the lattice lines,
+/// repeats dropped as generated (bitmap up to maxSeenBits, else a hash set: the same result).
+/// Time grows with the crossings counted with repeats: callers check rawCrossings against the
+/// limit first (HvgEngine::run does, before validating the path).
+PathCrossings pathCrossings(const Path& path, uint64_t maxSeenBits = kMaxSeenBits);
 
 /// Corners and pinches among the lattice points of the path, sorted by (y, x).
 std::vector<Vertex> pathCorners(const Grid& grid, const PathCrossings& crossings);
