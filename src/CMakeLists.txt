@@ -13,6 +13,8 @@ set(HVG_DOMAIN_SOURCES
 set(HVG_IO_SOURCES
     io/image.cpp
     io/movingai.cpp
+    io/read_file.cpp
+    io/read_map.cpp
     io/ros_map.cpp)
 set(HVG_SEARCH_SOURCES
     search/anya.cpp

@@ -4,19 +4,15 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <string_view>
 #include <vector>
 
-#include "hvg/io/movingai.h"
-#include "hvg/io/ros_map.h"
 #include "hvg/util/error.h"
+#include "read_file.h"
 
 namespace hvg {
 
@@ -24,20 +20,6 @@ namespace {
 
 constexpr long long kMaxSide = 1 << 20;      // Grid's limit
 constexpr long long kMaxPixels = 1LL << 28;  // 16384^2: keeps the decode buffers sane
-
-std::string readFileBytes(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ParseError(path, 0, "cannot open file: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-  std::string bytes;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
-    bytes.append(buffer, static_cast<size_t>(in.gcount()));
-  if (in.bad()) throw ParseError(path, 0, "cannot read file");
-  return bytes;
-}
 
 /// 8-bit grey of an 8-bit RGB pixel (Rec. 601 luma, rounded; integers only).
 int luma(int r, int g, int b) { return (299 * r + 587 * g + 114 * b + 500) / 1000; }
@@ -380,52 +362,41 @@ GreyImage decodePnm(const std::string& bytes, const std::string& name) {
   return image;
 }
 
-bool isPng(const std::string& b) {
+bool isPng(std::string_view b) {
   static const unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   return b.size() >= 8 && std::memcmp(b.data(), kSig, 8) == 0;
 }
 
-bool isPnm(const std::string& b) {
+bool isPnm(std::string_view b) {
   return b.size() >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6' &&
          (std::isspace(static_cast<unsigned char>(b[2])) || b[2] == '#');
 }
 
-std::string describeStart(const std::string& b) {
-  std::string s;
-  for (size_t i = 0; i < b.size() && i < 8; ++i) {
-    char buf[8];
-    std::snprintf(buf, sizeof buf, "%02x", static_cast<unsigned>(static_cast<unsigned char>(b[i])));
-    if (i) s += ' ';
-    s += buf;
-  }
-  return s.empty() ? "the file is empty" : "it starts with bytes " + s;
-}
-
-bool endsWith(const std::string& path, const std::string& suffix) {
-  if (path.size() < suffix.size()) return false;
-  std::string ext = path.substr(path.size() - suffix.size());
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == suffix;
-}
-
-bool endsWithMap(const std::string& path) { return endsWith(path, ".map"); }
+bool refusesAsImage(std::string_view start) { return !io_detail::looksLikeImage(start); }
 
 }  // namespace
 
+bool io_detail::looksLikeImage(std::string_view start) { return isPng(start) || isPnm(start); }
+
 Grid readImageMap(const std::string& path, const ImageOptions& options) {
-  return decodeImageMap(readFileBytes(path), path, options);
+  return decodeImageMap(io_detail::readWholeFile(path, io_detail::kMaxMapFileBytes, refusesAsImage),
+                        path, options);
 }
 
 ImagePixels decodeImagePixels(const std::string& bytes, const std::string& path) {
   if (isPng(bytes)) return decodePng(bytes, path);
   if (isPnm(bytes)) return decodePnm(bytes, path);
+  // What the file is not, never its bytes (it may be any file a map.yaml names).
   throw ParseError(path, 0,
-                   "not an image: expected a PNG, PGM or PPM (" + describeStart(bytes) + ")");
+                   bytes.empty() ? "not an image: the file is empty (expected a PNG, PGM or PPM)"
+                                 : "not an image: expected a PNG, PGM or PPM, but the file starts "
+                                   "with neither a PNG signature nor a netpbm magic number "
+                                   "(P1 to P6)");
 }
 
 ImagePixels readImagePixels(const std::string& path) {
-  return decodeImagePixels(readFileBytes(path), path);
+  return decodeImagePixels(
+      io_detail::readWholeFile(path, io_detail::kMaxMapFileBytes, refusesAsImage), path);
 }
 
 Grid decodeImageMap(const std::string& bytes, const std::string& path,
@@ -444,19 +415,6 @@ Grid decodeImageMap(const std::string& bytes, const std::string& path,
       if (dark == options.darkIsBlocked) grid.setBlocked(x, flip ? image.height - 1 - y : y, true);
     }
   return grid;
-}
-
-Grid readMap(const std::string& path, const ImageOptions& options) {
-  if (endsWithMap(path)) return readMovingAiMap(path);
-  if (endsWith(path, ".yaml") || endsWith(path, ".yml")) return readRosMap(path);
-  // A MovingAI map under another name is still recognised by its first line.
-  {
-    std::ifstream in(path, std::ios::binary);
-    char start[5] = {0};
-    if (in && in.read(start, 5) && std::memcmp(start, "type ", 5) == 0)
-      return readMovingAiMap(path);
-  }
-  return readImageMap(path, options);
 }
 
 }  // namespace hvg

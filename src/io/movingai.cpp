@@ -6,13 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <sstream>
 #include <string_view>
 
 #include "hvg/util/error.h"
+#include "read_file.h"
 
 namespace hvg {
 
@@ -20,28 +20,6 @@ namespace {
 
 constexpr int kMaxSide = 1 << 20;  // Grid's limits (docs/limits.md)
 constexpr long long kMaxCells = 1LL << 31;
-
-std::string readWholeFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ParseError(path, 0, "cannot open file: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-  // Read in chunks: works for pipes and devices too, without trusting tellg().
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
-    text.append(buffer, static_cast<size_t>(in.gcount()));
-  if (in.bad()) throw ParseError(path, 0, "cannot read file");
-  return text;
-}
-
-std::string readWholeStream(std::istream& in, const std::string& name) {
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw ParseError(name, 0, "cannot read stream");
-  return s.str();
-}
 
 /// Splits text into lines ('\n', with a trailing '\r' removed) while counting line numbers.
 class LineReader {
@@ -327,12 +305,33 @@ std::vector<ScenarioQuery> parseScenarioText(std::string_view text, const std::s
   return queries;
 }
 
+// The parsers refuse a file whose first byte is neither a blank, a line end nor the first of
+// their header's first word ("type" for maps, "version" for scenarios; blank lines come first in a
+// scenario only): such a start is all they need to say what is wrong.
+bool refusesAsMap(std::string_view start) {
+  if (start.empty() || isBlank(start[0]) || start[0] == '\n') return false;
+  const std::string_view word = start.substr(0, 4);
+  return word != std::string_view("type").substr(0, word.size());
+}
+
+bool refusesAsScenario(std::string_view start) {
+  return !start.empty() && !isBlank(start[0]) && start[0] != '\n' && start[0] != 'v';
+}
+
 }  // namespace
 
-Grid readMovingAiMap(const std::string& path) { return parseMapText(readWholeFile(path), path); }
+Grid io_detail::parseMovingAiMapText(std::string_view text, const std::string& sourceName) {
+  return parseMapText(text, sourceName);
+}
+
+Grid readMovingAiMap(const std::string& path) {
+  return parseMapText(io_detail::readWholeFile(path, io_detail::kMaxMapFileBytes, refusesAsMap),
+                      path);
+}
 
 Grid parseMovingAiMap(std::istream& in, const std::string& sourceName) {
-  return parseMapText(readWholeStream(in, sourceName), sourceName);
+  return parseMapText(io_detail::readWholeStream(in, sourceName, io_detail::kMaxMapFileBytes),
+                      sourceName);
 }
 
 void writeMovingAiMap(const Grid& grid, const std::string& path) {
@@ -349,11 +348,13 @@ void writeMovingAiMap(const Grid& grid, const std::string& path) {
 }
 
 std::vector<ScenarioQuery> readScenario(const std::string& path) {
-  return parseScenarioText(readWholeFile(path), path);
+  return parseScenarioText(
+      io_detail::readWholeFile(path, io_detail::kMaxMapFileBytes, refusesAsScenario), path);
 }
 
 std::vector<ScenarioQuery> parseScenario(std::istream& in, const std::string& sourceName) {
-  return parseScenarioText(readWholeStream(in, sourceName), sourceName);
+  return parseScenarioText(io_detail::readWholeStream(in, sourceName, io_detail::kMaxMapFileBytes),
+                           sourceName);
 }
 
 void checkScenario(const std::vector<ScenarioQuery>& queries, const Grid& grid,

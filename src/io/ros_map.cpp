@@ -2,16 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "hvg/io/image.h"
 #include "hvg/util/error.h"
+#include "read_file.h"
 
 namespace hvg {
 
@@ -166,18 +163,6 @@ std::string shortest(double x) {
   return ec == std::errc() ? std::string(buf, ptr) : std::to_string(x);
 }
 
-std::string readText(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ParseError(path, 0, "cannot open file: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ParseError(path, 0, "cannot read file");
-  return text.str();
-}
-
 }  // namespace
 
 RosMapInfo parseRosMapYaml(const std::string& text, const std::string& sourceName) {
@@ -198,7 +183,8 @@ int rosCellValue(int grey, bool transparent, const RosMapInfo& info) {
 }
 
 Grid readRosMap(const std::string& yamlPath, const RosMapOptions& options, RosMapInfo* info) {
-  const Parsed parsed = parse(readText(yamlPath), yamlPath);
+  const Parsed parsed =
+      parse(io_detail::readWholeFile(yamlPath, io_detail::kMaxYamlFileBytes), yamlPath);
   const RosMapInfo& m = parsed.info;
   if (m.originYaw != 0.0)
     throw ParseError(yamlPath, parsed.originLine,

@@ -78,8 +78,10 @@ bool writePng(const std::string& file, const PngSpec& spec) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   std::vector<std::vector<png_byte>> rows;
+  rows.reserve(static_cast<size_t>(spec.height));
   for (int y = 0; y < spec.height; ++y) rows.push_back(spec.row(y));
   std::vector<png_bytep> pointers;
+  pointers.reserve(rows.size());
   for (auto& r : rows) pointers.push_back(r.data());
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
@@ -120,6 +122,7 @@ TEST_F(ImageTest, PngGrey8) {
   PngSpec s = makeSpec(5, 3);
   s.row = [](int y) {
     std::vector<png_byte> r;
+    r.reserve(5);
     for (int x = 0; x < 5; ++x) r.push_back(dark(x, y) ? 10 : 240);
     return r;
   };
@@ -243,6 +246,7 @@ TEST_F(ImageTest, PngPaletteWithTransparency) {
   s.paletteAlpha = {255, 255, 0};  // index 2: transparent black
   s.row = [](int y) {
     std::vector<png_byte> r;
+    r.reserve(5);
     for (int x = 0; x < 5; ++x) r.push_back(dark(x, y) ? 0 : (x % 2 ? 1 : 2));
     return r;
   };
@@ -260,6 +264,7 @@ TEST_F(ImageTest, PngInterlacedAndLarge) {
   PngSpec s = makeSpec(300, 7, PNG_COLOR_TYPE_GRAY, 8, true);
   s.row = [](int y) {
     std::vector<png_byte> r;
+    r.reserve(300);
     for (int x = 0; x < 300; ++x) r.push_back((x + 2 * y) % 7 == 0 ? 0 : 255);
     return r;
   };
@@ -369,7 +374,15 @@ TEST_F(ImageTest, ErrorCannotOpen) {
 }
 
 TEST_F(ImageTest, ErrorNotAnImage) {
-  expectParseError(writeBytes("x.png", "GIF89a......"), {"not an image", "47 49 46"}, 0);
+  // What the file is not, never its bytes.
+  expectParseError(writeBytes("x.png", "GIF89a......"),
+                   {"not an image", "neither a PNG signature nor a netpbm magic number"}, 0);
+  try {
+    readImageMap(writeBytes("y.png", "GIF89a......"));
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()).find("47 49 46"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("GIF"), std::string::npos) << e.what();
+  }
   expectParseError(writeBytes("e.png", ""), {"not an image", "empty"}, 0);
   expectParseError(writeBytes("p7.pgm", "P7\n1 1\n255\n"), {"not an image"}, 0);
 }
@@ -402,7 +415,7 @@ TEST_F(ImageTest, ErrorZeroSize) {
   for (int i = 16; i < 20; ++i) bytes[static_cast<size_t>(i)] = 0;  // IHDR width
   const uint32_t crc = pngCrc(bytes, 12, 29);                       // type + IHDR data
   for (int i = 0; i < 4; ++i)
-    bytes[static_cast<size_t>(29 + i)] = static_cast<char>(crc >> (24 - 8 * i));
+    bytes[29 + static_cast<size_t>(i)] = static_cast<char>(crc >> (24 - 8 * i));
   expectParseError(writeBytes("w0.png", bytes), {"PNG header", "width"}, 0);
 }
 

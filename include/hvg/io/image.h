@@ -52,8 +52,8 @@ Grid readImageMap(const std::string& path, const ImageOptions& options = {});
 Grid decodeImageMap(const std::string& bytes, const std::string& sourceName,
                     const ImageOptions& options = {});
 
-/// Reads any map file: .map (MovingAI), .yaml/.yml (ROS map_server, see hvg/io/ros_map.h: its
-/// own conventions, options ignored), otherwise an image.
-Grid readMap(const std::string& path, const ImageOptions& options = {});
-
 }  // namespace hvg
+
+// readMap (any map file) lives in hvg/io/read_map.h; included here so that code which found it
+// in this header keeps compiling. Last, as read_map.h needs ImageOptions from above.
+#include "hvg/io/read_map.h"  // IWYU pragma: export
