@@ -20,6 +20,8 @@ hvg_bench_add(search_bench search_bench.cpp benchmark::benchmark)
 hvg_bench_add(baselines_bench baselines_bench.cpp)
 hvg_bench_add(thread_pool_bench thread_pool_bench.cpp benchmark::benchmark)
 hvg_bench_add(paper_bench paper_bench.cpp)
+# inflateGrid by map size and radius (docs/limits.md, "Inflation").
+hvg_bench_add(inflate_bench inflate_bench.cpp)
 # The engine's named steps (src/engine/hvg_internal.h), one Google Benchmark each.
 hvg_bench_add(phase_bench phase_bench.cpp benchmark::benchmark)
 target_include_directories(phase_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/engine)

@@ -49,6 +49,7 @@ foreach(t grid_limits_test grid_test lattice_moves_test random_map_test)
 endforeach()
 # The exact clearance check of the robot-map tests (test/support/clearance.h) needs CGAL.
 hvg_add_test(inflate_test LABEL domain SOURCES domain/inflate_test.cpp LIBS CGAL::CGAL)
+hvg_add_test(inflate_limits_test LABEL domain resource SOURCES domain/inflate_limits_test.cpp)
 foreach(t length_test line_of_sight_brute_test line_of_sight_test path_validator_test)
   hvg_add_test(${t} LABEL geometry SOURCES geometry/${t}.cpp LIBS CGAL::CGAL)
 endforeach()

@@ -129,6 +129,77 @@ TEST(InflateGrid, EqualsTheBruteForceReferenceOnRandomGrids) {
   EXPECT_EQ(grids, 120 * static_cast<int>(trickyRadii().size()) * 2);
 }
 
+// The disc of inflationHalfWidths stamped around every blocked cell (and the border strip): the
+// rule as a table, for grids and radii too large for the brute force.
+hvg::Grid inflateByStamps(const hvg::Grid& g, double r, hvg::InflateBorder border) {
+  const int w = g.width();
+  const int h = g.height();
+  std::vector<uint8_t> mask(static_cast<size_t>(w) * h, 0);
+  const std::vector<int> table = hvg::inflationHalfWidths(r);
+  for (int by = 0; by < h; ++by)
+    for (int bx = 0; bx < w; ++bx) {
+      if (!g.blocked(bx, by)) continue;
+      mask[static_cast<size_t>(by) * w + bx] = 1;
+      for (size_t k = 0; k < table.size() && static_cast<int>(k) < h; ++k)
+        for (const int y : {by - static_cast<int>(k), by + static_cast<int>(k)}) {
+          if (y < 0 || y >= h) continue;
+          const int x0 = std::max(0, bx - table[k]);
+          const int x1 = std::min(w - 1, bx + table[k]);
+          for (int x = x0; x <= x1; ++x) mask[static_cast<size_t>(y) * w + x] = 1;
+        }
+    }
+  if (border == hvg::InflateBorder::kOutsideIsObstacle && r > 0)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const int64_t gap = std::min({x, y, w - 1 - x, h - 1 - y});
+        if (hvg::lessThanSquare(gap * gap, r)) mask[static_cast<size_t>(y) * w + x] = 1;
+      }
+  return hvg::Grid(w, h, mask);
+}
+
+TEST(InflateGrid, EqualsTheDiscStampsOnLargerGridsAndRadii) {
+  std::mt19937_64 rng(77);
+  for (int trial = 0; trial < 16; ++trial) {
+    const int w = 20 + static_cast<int>(rng() % 180);
+    const int h = 20 + static_cast<int>(rng() % 120);
+    const double density = std::vector<double>{0.001, 0.01, 0.05, 0.3}[trial % 4];
+    const hvg::Grid g = hvg::test::randomGrid(w, h, density, rng());
+    for (const double r :
+         {1.5, 7.3, 25.0, std::sqrt(1000.0), std::nextafter(40.0, 0.0), 80.0, 300.0})
+      for (const auto border :
+           {hvg::InflateBorder::kOutsideIsObstacle, hvg::InflateBorder::kOutsideIgnored})
+        ASSERT_EQ(hvg::inflateGrid(g, r, border).toString(),
+                  inflateByStamps(g, r, border).toString())
+            << "trial " << trial << " (" << w << " x " << h << ") radius " << r;
+  }
+}
+
+TEST(InflateGrid, LongRowsAndColumnsAtTheSideLimit) {
+  // One blocked cell in a row (column) of 2^20 cells: the cells with a gap below R, |d| - 1 < R.
+  const int n = 1 << 20;
+  hvg::Grid row(n, 1);
+  row.setBlocked(n / 2, 0, true);
+  hvg::Grid column(1, n);
+  column.setBlocked(0, n / 3, true);
+  for (const double r : {1000.5, 1001.0, 4e5, 1e7}) {
+    const auto reach = static_cast<size_t>(std::min<double>(std::ceil(r), n));  // |d| <= ceil(R)
+    const auto ignored = hvg::InflateBorder::kOutsideIgnored;
+    const hvg::Grid a = hvg::inflateGrid(row, r, ignored);
+    const hvg::Grid b = hvg::inflateGrid(column, r, ignored);
+    const auto freeOf = [&](size_t at) {
+      const size_t lo = at >= reach ? at - reach : 0;
+      const size_t hi = std::min<size_t>(n - 1, at + reach);
+      return static_cast<size_t>(n) - (hi - lo + 1);
+    };
+    EXPECT_EQ(a.freeCount(), freeOf(n / 2)) << r;
+    EXPECT_EQ(b.freeCount(), freeOf(n / 3)) << r;
+    if (n / 2 + reach + 1 < static_cast<size_t>(n)) {
+      EXPECT_TRUE(a.blocked(static_cast<int>(n / 2 + reach), 0)) << r;
+      EXPECT_TRUE(a.free(static_cast<int>(n / 2 + reach + 1), 0)) << r;
+    }
+  }
+}
+
 TEST(InflateGrid, BorderRuleAndErrors) {
   const hvg::Grid open(6, 5);
   EXPECT_EQ(hvg::inflateGrid(open, 0.0).toString(), open.toString());

@@ -23,8 +23,10 @@ enum class InflateBorder : uint8_t {
 /// `grid`, or if the distance between the closed squares of C and of a blocked cell (or, with
 /// kOutsideIsObstacle, the region outside [0, W] x [0, H]) is strictly less than `radius`. So
 /// every point of the closure of a free cell lies at distance >= radius from every obstacle.
-/// Exact: squared gaps are integers, compared with radius^2 without rounding. radius 0 returns
-/// the grid unchanged. Throws hvg::Error unless radius is finite and >= 0.
+/// Exact: squared gaps are integers, compared with radius^2 without rounding. Time and memory are
+/// linear in the cells for every radius (an exact distance transform of the blocked cells,
+/// docs/limits.md "Inflation"). radius 0 returns the grid unchanged. Throws hvg::Error unless
+/// radius is finite and >= 0, or for a border value that is not an InflateBorder.
 Grid inflateGrid(const Grid& grid, double radius,
                  InflateBorder border = InflateBorder::kOutsideIsObstacle);
 
