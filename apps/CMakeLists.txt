@@ -7,6 +7,7 @@ set(HVG_CLI_SOURCES
     hvg/demo.cpp
     hvg/gen.cpp
     hvg/main.cpp
+    hvg/output.cpp
     hvg/plan.cpp
     hvg/query.cpp
     hvg/robot.cpp

@@ -96,11 +96,13 @@ if(HVG_BUILD_DEMOS)
                DEPENDS hvg_cli DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(cli_limits_test LABEL demos resource SOURCES demos/cli_limits_test.cpp
                DEPENDS hvg_cli DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
+  hvg_add_test(cli_outputs_test LABEL demos SOURCES demos/cli_outputs_test.cpp DEPENDS hvg_cli
+               DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(render_test LABEL demos SOURCES demos/render_test.cpp
                LIBS hvg_render PkgConfig::CAIRO)
 else()
   hvg_test_not_built(demos/cli_test.cpp demos/cli_robot_test.cpp demos/cli_limits_test.cpp
-                     demos/render_test.cpp)
+                     demos/cli_outputs_test.cpp demos/render_test.cpp)
 endif()
 
 add_subdirectory(install)

@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "hvg/io/image.h"
 #include "hvg/util/error.h"
+#include "output.h"
 #include "query.h"
 #include "robot.h"
 
@@ -78,8 +79,10 @@ int runDemo(const DemoArgs& a) {
 
   const std::string png = (std::filesystem::path(a.out) / "hvg-demo.png").string();
   const std::string svg = (std::filesystem::path(a.out) / "hvg-demo.svg").string();
-  drawQuery(grid, names, run, png, false);
-  drawQuery(grid, names, run, svg, true);
+  OutputFiles files;
+  drawQuery(grid, names, run, files.stage(png), false);
+  drawQuery(grid, names, run, files.stage(svg), true);
+  files.commit();
   std::cout << "A* " << fixed(run.search.length, 3) << " -> HVG " << fixed(run.finalLength, 3)
             << "\npicture  " << png << "\npicture  " << svg << "\n";
   return run.check.valid() ? 0 : kExitCheck;

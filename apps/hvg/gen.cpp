@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "hvg/domain/random_map.h"
 #include "hvg/io/movingai.h"
+#include "output.h"
 
 namespace hvg::cli {
 
@@ -45,7 +46,9 @@ int runGen(const GenArgs& a, bool haveSize, bool haveWidth, bool haveHeight) {
     out += ".map";
   }
   const Grid grid = randomMap(width, height, pct / 100.0, a.seed);
-  writeMovingAiMap(grid, out);
+  OutputFiles files;
+  writeMovingAiMap(grid, files.stage(out));
+  files.commit();
   const size_t cells = static_cast<size_t>(width) * static_cast<size_t>(height);
   std::cout << "wrote " << out << ": " << width << " x " << height << ", "
             << cells - grid.freeCount() << " of " << cells << " cells blocked (" << exact(pct)

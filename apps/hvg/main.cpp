@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "hvg/util/error.h"
+#include "output.h"
 
 namespace {
 
@@ -79,7 +80,12 @@ int runHvg(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
-    return runHvg(argc, argv);
+    const int code = runHvg(argc, argv);
+    hvg::cli::checkStandardOutput();  // what was printed reached its file, or the run failed
+    return code;
+  } catch (const hvg::Error& e) {
+    std::cerr << "hvg: error: " << e.what() << "\n";
+    return hvg::cli::kExitInput;
   } catch (...) {  // runHvg answers every exception itself; this only keeps main noexcept
     std::fputs("hvg: internal error\n", stderr);
     return 1;

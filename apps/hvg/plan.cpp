@@ -4,6 +4,7 @@
 
 #include "cli.h"
 #include "hvg/io/image.h"
+#include "output.h"
 #include "query.h"
 #include "robot.h"
 
@@ -41,8 +42,10 @@ int runPlan(const PlanArgs& a) {
   const QueryNames names{
       a.map, a.planner == "wastar" ? "wastar(w=" + exact(a.weight) + ")" : a.planner, a.post};
 
-  if (!a.svg.empty()) drawQuery(grid, names, run, a.svg, true);
-  if (!a.png.empty()) drawQuery(grid, names, run, a.png, false);
+  OutputFiles files;
+  if (!a.svg.empty()) drawQuery(grid, names, run, files.stage(a.svg), true);
+  if (!a.png.empty()) drawQuery(grid, names, run, files.stage(a.png), false);
+  files.commit();
   if (a.json) {
     nlohmann::ordered_json j = queryJson(grid, names, run);
     if (!a.svg.empty()) j["svg"] = a.svg;

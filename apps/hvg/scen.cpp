@@ -11,6 +11,7 @@
 #include "hvg/io/image.h"
 #include "hvg/io/movingai.h"
 #include "hvg/util/error.h"
+#include "output.h"
 #include "query.h"
 #include "robot.h"
 
@@ -50,12 +51,6 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
-std::ofstream openOutput(const std::string& file) {
-  std::ofstream out(file);
-  if (!out) throw Error("cannot write " + file);
-  return out;
-}
-
 int runScen(const ScenArgs& a) {
   checkMethod(a);
   const RobotMap robot = loadRobotMap(a.map, {}, a.robot);
@@ -65,13 +60,14 @@ int runScen(const ScenArgs& a) {
   const size_t limit = static_cast<size_t>(a.limit);
   const size_t total = limit > 0 && limit < queries.size() ? limit : queries.size();
 
+  OutputFiles files;
   std::ofstream csv;
   std::ofstream paths;
   if (!a.csv.empty()) {
-    csv = openOutput(a.csv);
+    csv = files.open(a.csv);
     csv << "index,sx,sy,gx,gy,octile,grid_length,final_length,vertices,search_us,post_us\n";
   }
-  if (!a.paths.empty()) paths = openOutput(a.paths);
+  if (!a.paths.empty()) paths = files.open(a.paths);
 
   std::unique_ptr<GridSearch> search = makePlanner(a.planner, grid, a.weight);
   PostProcessor post(a.post, a.threads, false);
@@ -141,8 +137,9 @@ int runScen(const ScenArgs& a) {
     }
     progress.update(i + 1);
   }
-  if (csv.is_open() && !csv.flush()) throw Error("cannot write " + a.csv);
-  if (paths.is_open() && !paths.flush()) throw Error("cannot write " + a.paths);
+  if (csv.is_open()) closeWritten(csv, a.csv);
+  if (paths.is_open()) closeWritten(paths, a.paths);
+  files.commit();
 
   std::cout << "scenario  " << a.scen << ": " << total << " of " << queries.size() << " queries on "
             << a.map << " (" << grid.width() << " x " << grid.height() << ")\n";

@@ -27,5 +27,13 @@ TEST_F(CliLimitsTest, ThreadsThatCannotStartAreAnError) {
   EXPECT_EQ(r.out, "");
 }
 
+TEST_F(CliLimitsTest, AMapThatNeverEndsIsABadInputNotOutOfMemory) {
+  // /dev/zero is not a map: refused from its first bytes, well within 2 GB of address space.
+  const CliRun r = hvgUnder("ulimit -v 2000000",
+                            {"plan", "--map", "/dev/zero", "--start", "0,0", "--goal", "1,1"});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("hvg plan: error: /dev/zero: not an image"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace hvg
