@@ -65,7 +65,7 @@ foreach(t greedy_test hvg_crossings_test hvg_test string_pull_test thread_pool_t
   hvg_add_test(${t} LABEL post SOURCES post/${t}.cpp)
 endforeach()
 hvg_add_test(hvg_memory_test LABEL post resource SOURCES post/hvg_memory_test.cpp)
-foreach(t stop_search_test stop_test)
+foreach(t options_test stop_search_test stop_test)
   hvg_add_test(${t} LABEL util SOURCES util/${t}.cpp)
 endforeach()
 hvg_add_test(thread_pool_limits_test LABEL util resource SOURCES util/thread_pool_limits_test.cpp)

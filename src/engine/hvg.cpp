@@ -70,10 +70,21 @@ void chooseOutput(const Grid& grid, const Path& path,
   r.stats.returnedInput = true;
 }
 
+// The options' ranges (hvg.h), checked before any thread is made.
+const HvgOptions& checked(const HvgOptions& o) {
+  if (o.threads > HvgOptions::kMaxThreads)
+    throw Error("HvgOptions::threads " + std::to_string(o.threads) + " must be in 0.." +
+                std::to_string(HvgOptions::kMaxThreads));
+  if (o.parallelThreshold > HvgOptions::kMaxParallelThreshold)
+    throw Error("HvgOptions::parallelThreshold " + std::to_string(o.parallelThreshold) +
+                " must be at most 2^60 (which already means never in parallel)");
+  return o;
+}
+
 }  // namespace
 
 HvgEngine::HvgEngine(HvgOptions options)
-    : options_(options), pool_(std::make_unique<ThreadPool>(options.threads)) {}
+    : options_(checked(options)), pool_(std::make_unique<ThreadPool>(options.threads)) {}
 
 HvgEngine::~HvgEngine() = default;
 

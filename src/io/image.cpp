@@ -378,7 +378,18 @@ bool refusesAsImage(std::string_view start) { return !io_detail::looksLikeImage(
 
 bool io_detail::looksLikeImage(std::string_view start) { return isPng(start) || isPnm(start); }
 
+void io_detail::checkImageOptions(const ImageOptions& options) {
+  if (options.threshold < 0 || options.threshold > 256)
+    throw Error("ImageOptions::threshold " + std::to_string(options.threshold) +
+                " must be in 0..256");
+  if (options.rowOrder != ImageRowOrder::kTopRowIsY0 &&
+      options.rowOrder != ImageRowOrder::kBottomRowIsY0)
+    throw Error("ImageOptions::rowOrder " + std::to_string(static_cast<int>(options.rowOrder)) +
+                " is not an ImageRowOrder value");
+}
+
 Grid readImageMap(const std::string& path, const ImageOptions& options) {
+  io_detail::checkImageOptions(options);
   return decodeImageMap(io_detail::readWholeFile(path, io_detail::kMaxMapFileBytes, refusesAsImage),
                         path, options);
 }
@@ -401,8 +412,7 @@ ImagePixels readImagePixels(const std::string& path) {
 
 Grid decodeImageMap(const std::string& bytes, const std::string& path,
                     const ImageOptions& options) {
-  if (options.threshold < 0 || options.threshold > 256)
-    throw Error("image threshold " + std::to_string(options.threshold) + " must be in 0..256");
+  io_detail::checkImageOptions(options);
   const GreyImage image = decodeImagePixels(bytes, path);
   const bool flip = options.rowOrder == ImageRowOrder::kBottomRowIsY0;
   Grid grid(image.width, image.height);

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "hvg/domain/grid.h"
+#include "hvg/io/image.h"
 
 namespace hvg::io_detail {
 
@@ -36,6 +37,8 @@ std::string readWholeStream(std::istream& in, const std::string& sourceName, uin
 
 /// A PNG signature or a netpbm magic number (P1..P6 and a blank or comment) at the start.
 bool looksLikeImage(std::string_view start);
+/// Throws hvg::Error naming an ImageOptions field outside its range (image.cpp).
+void checkImageOptions(const ImageOptions& options);
 /// The MovingAI map parser on the text of a .map file (movingai.cpp).
 Grid parseMovingAiMapText(std::string_view text, const std::string& sourceName);
 

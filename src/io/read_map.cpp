@@ -30,6 +30,7 @@ bool refusesAsMapOrImage(std::string_view start) {
 }  // namespace
 
 Grid readMap(const std::string& path, const ImageOptions& options) {
+  io_detail::checkImageOptions(options);
   if (endsWith(path, ".map")) return readMovingAiMap(path);
   if (endsWith(path, ".yaml") || endsWith(path, ".yml")) return readRosMap(path);
   const std::string bytes =

@@ -183,6 +183,9 @@ int rosCellValue(int grey, bool transparent, const RosMapInfo& info) {
 }
 
 Grid readRosMap(const std::string& yamlPath, const RosMapOptions& options, RosMapInfo* info) {
+  if (options.lethalThreshold < 1 || options.lethalThreshold > 255)
+    throw Error("RosMapOptions::lethalThreshold " + std::to_string(options.lethalThreshold) +
+                " must be in 1..255");
   const Parsed parsed =
       parse(io_detail::readWholeFile(yamlPath, io_detail::kMaxYamlFileBytes), yamlPath);
   const RosMapInfo& m = parsed.info;
@@ -191,9 +194,6 @@ Grid readRosMap(const std::string& yamlPath, const RosMapOptions& options, RosMa
                      "origin yaw " + shortest(m.originYaw) +
                          " is not supported: hvg plans on axis-aligned grids; rotate the "
                          "image and set the yaw to 0");
-  if (options.lethalThreshold < 1 || options.lethalThreshold > 255)
-    throw Error("RosMapOptions::lethalThreshold " + std::to_string(options.lethalThreshold) +
-                " must be in 1..255");
   std::filesystem::path image(m.image);
   if (image.is_relative()) image = std::filesystem::path(yamlPath).parent_path() / image;
   const ImagePixels pixels = readImagePixels(image.string());

@@ -59,17 +59,18 @@ std::optional<Vertex> joinVertex(const Grid& grid, const Point& p) {
 }  // namespace
 
 HvgPlus::HvgPlus(HvgOptions options, HvgPlusOptions plus) : plus_(plus), engine_(options) {
-  if (plus_.corridor < HvgPlusOptions::kAutoCorridor)
-    throw Error(
-        "hvgplus: the corridor radius must be -1 (automatic), 0 (the whole map) or a "
-        "positive number of cells, got " +
-        std::to_string(plus_.corridor));
-  if (plus_.tile < 1 || plus_.autoRadius < 1)
-    throw Error(
-        "hvgplus: the corridor's tile size and automatic radius must be at least 1 cell, "
-        "got " +
-        std::to_string(plus_.tile) + " and " + std::to_string(plus_.autoRadius));
-  if (std::isnan(plus_.denseGraph)) throw Error("hvgplus: denseGraph is NaN");
+  const std::string most = std::to_string(HvgPlusOptions::kMaxCells);
+  if (plus_.corridor < HvgPlusOptions::kAutoCorridor || plus_.corridor > HvgPlusOptions::kMaxCells)
+    throw Error("HvgPlusOptions::corridor " + std::to_string(plus_.corridor) +
+                " must be -1 (automatic), 0 (the whole map) or a radius of 1.." + most + " cells");
+  if (plus_.tile < 1 || plus_.tile > HvgPlusOptions::kMaxCells)
+    throw Error("HvgPlusOptions::tile " + std::to_string(plus_.tile) + " must be in 1.." + most);
+  if (plus_.autoRadius < 1 || plus_.autoRadius > HvgPlusOptions::kMaxCells)
+    throw Error("HvgPlusOptions::autoRadius " + std::to_string(plus_.autoRadius) +
+                " must be in 1.." + most);
+  if (!(plus_.denseGraph >= 0.0))
+    throw Error("HvgPlusOptions::denseGraph " + std::to_string(plus_.denseGraph) +
+                " must be a number >= 0 (infinity: never dense)");
 }
 
 HvgPlus::~HvgPlus() = default;

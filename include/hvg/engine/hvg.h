@@ -15,19 +15,25 @@ namespace hvg {
 
 class ThreadPool;
 
-/// How an HvgEngine runs.
+/// How an HvgEngine runs. The engine's constructor throws hvg::Error naming an option outside its
+/// range.
 struct HvgOptions {
+  /// The most threads an engine takes.
+  static constexpr unsigned kMaxThreads = 1024;
+  /// The largest parallelThreshold (any work of this size is beyond memory: 2^60 means never).
+  static constexpr size_t kMaxParallelThreshold = size_t{1} << 60;
   /// Threads taking part in the parallel phases, the caller included (threads - 1 workers are
-  /// created once); 0 = std::thread::hardware_concurrency().
+  /// created once); 0 = std::thread::hardware_concurrency(). At most kMaxThreads.
   unsigned threads = 0;
   bool validateInput = true;  ///< check the input with validatePath; throw hvg::Error if invalid
   bool recordGraph = false;   ///< fill HvgResult::graph (for drawing and debugging)
   /// Size rule for handing work to the pool (never timing or thread count, so results do not
   /// change): the scans when there are at least 2 x this many, the line-of-sight tests of one
   /// A* expansion when there are at least 4 x this many; smaller work runs on the calling thread.
+  /// 0..kMaxParallelThreshold.
   size_t parallelThreshold = 1024;
   /// Graphs with at least this many vertices skip candidates hidden by nearby blocked cells
-  /// (exact: the same path and edges, fewer line-of-sight tests; docs/algorithm.md).
+  /// (exact: the same path and edges, fewer line-of-sight tests; docs/algorithm.md). Any value.
   size_t shadowThreshold = 512;
 };
 
@@ -90,7 +96,9 @@ struct HvgResult {
 /// Results do not depend on the number of threads.
 class HvgEngine {
  public:
-  /// An engine with these options; creates its worker threads.
+  /// An engine with these options; creates its worker threads. Throws hvg::Error for an option
+  /// outside its range (HvgOptions), or naming how many threads could start if the system
+  /// refuses one.
   explicit HvgEngine(HvgOptions options = {});
   ~HvgEngine();
   HvgEngine(const HvgEngine&) = delete;

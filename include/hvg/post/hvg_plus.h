@@ -16,21 +16,25 @@ namespace hvg {
 
 class Anya;
 
-/// How hvgplus widens its search beyond HVG's homotopy class.
+/// How hvgplus widens its search beyond HVG's homotopy class. HvgPlus's constructor throws
+/// hvg::Error naming an option outside its range.
 struct HvgPlusOptions {
+  /// The largest corridor, tile and autoRadius in cells: a map's side (2^20) at most.
+  static constexpr int kMaxCells = 1 << 20;
   /// Where ANYA searches. kAutoCorridor (default): a corridor of radius autoRadius when HVG's
   /// graph is dense (|V_HVG| >= denseGraph * HVG's length: clutter, where neighbouring classes
   /// hold the gains and the whole map is costly), else the whole map. 0: always the whole map.
   /// > 0: always a corridor of this radius in cells: the cells within this Chebyshev distance of
-  /// HVG's path keep their value, every other cell is blocked for the search.
+  /// HVG's path keep their value, every other cell is blocked for the search. -1..kMaxCells.
   int corridor = kAutoCorridor;
   /// The corridor is widened to whole tiles of tile x tile cells (aligned on multiples of tile):
-  /// straight walls give the search fewer corners than a ragged band (>= 1).
+  /// straight walls give the search fewer corners than a ragged band. 1..kMaxCells.
   int tile = 16;
-  /// The corridor radius kAutoCorridor uses on dense graphs (>= 1).
+  /// The corridor radius kAutoCorridor uses on dense graphs. 1..kMaxCells.
   int autoRadius = 8;
   /// kAutoCorridor's threshold on |V_HVG| per unit of HVG's length (measured: about 0.1-0.5 on
-  /// the street, game, room and maze maps, 0.66 on random512-10, 1.0 on random512-40).
+  /// the street, game, room and maze maps, 0.66 on random512-10, 1.0 on random512-40). >= 0
+  /// (0: always dense; infinity: never).
   double denseGraph = 0.8;
   /// The value of corridor that lets hvgplus choose.
   static constexpr int kAutoCorridor = -1;
@@ -53,8 +57,8 @@ struct HvgPlusStats {
 /// number of threads.
 class HvgPlus {
  public:
-  /// A post-processor whose HVG engine has these options; throws hvg::Error if plus.corridor
-  /// is below kAutoCorridor, plus.tile or plus.autoRadius below 1, or plus.denseGraph is NaN.
+  /// A post-processor whose HVG engine has these options; throws hvg::Error for an option
+  /// outside its range (HvgOptions, HvgPlusOptions).
   explicit HvgPlus(HvgOptions options = {}, HvgPlusOptions plus = {});
   ~HvgPlus();
   HvgPlus(const HvgPlus&) = delete;
