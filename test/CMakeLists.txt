@@ -1,11 +1,15 @@
 # The GoogleTest suite: one executable a *_test.cpp, ctest label = its folder (ctest -L geometry).
 
-# hvg_add_test(<name> LABEL <label> SOURCES <files> [LIBS <targets>] [DEPENDS <targets>]
+# hvg_add_test(<name> LABEL <labels> SOURCES <files> [LIBS <targets>] [DEPENDS <targets>]
 #              [DEFINITIONS <defs>]): a test program linked with GoogleTest and hvg_test_support,
-# its cases discovered by ctest. Used by test/exact and test/property too.
+# its cases discovered by ctest. Used by test/exact and test/property too. The first label is
+# the folder; "resource" marks tests that set resource limits in a child process (thread
+# creation, address space, peak memory): the sanitizer runs skip them (ctest -LE resource), as
+# sanitizer runtimes reserve far more address space than the limits leave.
 function(hvg_add_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS;DEPENDS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(T "" "" "LABEL;SOURCES;LIBS;DEPENDS;DEFINITIONS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  hvg_record_test_sources(${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} hvg::hvg hvg_test_support GTest::gtest
                                         GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HVG_SHARED_MAPS_DIR="${HVG_SHARED_MAPS_DIR}"
@@ -17,34 +21,55 @@ function(hvg_add_test name)
     add_dependencies(${name} ${T_DEPENDS})
   endif()
   hvg_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${T_LABEL})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_LIST ${name}_cases)
+  # The labels are set after discovery (gtest_discover_tests' PROPERTIES cannot carry a list).
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_file}
+       "if(${name}_cases)\n  set_tests_properties(\${${name}_cases} PROPERTIES LABELS \"${T_LABEL}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()
 set(HVG_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Every *_test.cpp under test/ is built by a target, or named by hvg_test_not_built() where this
+# configuration leaves it out; the ctest test_sources_built fails on one that is neither.
+function(hvg_record_test_sources)
+  foreach(source ${ARGN})
+    get_filename_component(path ${source} ABSOLUTE)
+    set_property(GLOBAL APPEND PROPERTY HVG_TEST_SOURCES ${path})
+  endforeach()
+endfunction()
+function(hvg_test_not_built)
+  hvg_record_test_sources(${ARGN})
+endfunction()
+
 add_subdirectory(support)
 
-foreach(t grid_test lattice_moves_test random_map_test)
+foreach(t grid_limits_test grid_test lattice_moves_test random_map_test)
   hvg_add_test(${t} LABEL domain SOURCES domain/${t}.cpp)
 endforeach()
 # The exact clearance check of the robot-map tests (test/support/clearance.h) needs CGAL.
 hvg_add_test(inflate_test LABEL domain SOURCES domain/inflate_test.cpp LIBS CGAL::CGAL)
+hvg_add_test(inflate_limits_test LABEL domain resource SOURCES domain/inflate_limits_test.cpp)
 foreach(t length_test line_of_sight_brute_test line_of_sight_test path_validator_test)
   hvg_add_test(${t} LABEL geometry SOURCES geometry/${t}.cpp LIBS CGAL::CGAL)
 endforeach()
-foreach(t bundled_data_test image_test movingai_test reader_fuzz_test ros_map_test
-          shared_maps_test)
+foreach(t bundled_data_test image_test movingai_test reader_fuzz_test reader_limits_test
+          ros_map_test scenario_scale_test shared_maps_test)
   hvg_add_test(${t} LABEL io SOURCES io/${t}.cpp)
 endforeach()
 foreach(t anya_test astar_test baselines_shared_maps_test jps_test lattice_test map_edit_test
           search_shared_maps_test theta_star_test)
   hvg_add_test(${t} LABEL search SOURCES search/${t}.cpp)
 endforeach()
-foreach(t greedy_test hvg_test post_processor_test string_pull_test thread_pool_test)
+foreach(t greedy_test hvg_crossings_test hvg_test post_processor_test string_pull_test
+          thread_pool_test)
   hvg_add_test(${t} LABEL post SOURCES post/${t}.cpp)
 endforeach()
-foreach(t stop_search_test stop_test)
+hvg_add_test(hvg_memory_test LABEL post resource SOURCES post/hvg_memory_test.cpp)
+foreach(t options_test stop_search_test stop_test)
   hvg_add_test(${t} LABEL util SOURCES util/${t}.cpp)
 endforeach()
+hvg_add_test(thread_pool_limits_test LABEL util resource SOURCES util/thread_pool_limits_test.cpp)
 hvg_add_test(plan_many_test LABEL batch SOURCES batch/plan_many_test.cpp)
 foreach(t pool_lifetime_test shared_engine_test shared_grid_test)
   hvg_add_test(${t} LABEL concurrency SOURCES concurrency/${t}.cpp)
@@ -61,6 +86,9 @@ if(HVG_BUILD_OMPL)
   endforeach()
   hvg_add_test(robot_map_test LABEL plugins SOURCES plugins/robot_map_test.cpp
                LIBS hvg::ompl CGAL::CGAL)
+else()
+  hvg_test_not_built(plugins/grid_hvg_planner_test.cpp plugins/grid_validity_test.cpp
+                     plugins/hvg_path_simplifier_test.cpp plugins/robot_map_test.cpp)
 endif()
 
 if(HVG_BUILD_DEMOS)
@@ -71,8 +99,15 @@ if(HVG_BUILD_DEMOS)
                DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(cli_robot_test LABEL demos SOURCES demos/cli_robot_test.cpp LIBS CGAL::CGAL
                DEPENDS hvg_cli DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
+  hvg_add_test(cli_limits_test LABEL demos resource SOURCES demos/cli_limits_test.cpp
+               DEPENDS hvg_cli DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
+  hvg_add_test(cli_outputs_test LABEL demos SOURCES demos/cli_outputs_test.cpp DEPENDS hvg_cli
+               DEFINITIONS HVG_BIN_DIR="$<TARGET_FILE_DIR:hvg_cli>")
   hvg_add_test(render_test LABEL demos SOURCES demos/render_test.cpp
                LIBS hvg_render PkgConfig::CAIRO)
+else()
+  hvg_test_not_built(demos/cli_test.cpp demos/cli_jobs_test.cpp demos/cli_robot_test.cpp
+                     demos/cli_limits_test.cpp demos/cli_outputs_test.cpp demos/render_test.cpp)
 endif()
 
 add_subdirectory(install)
@@ -121,4 +156,18 @@ add_test(NAME benchmarks_doc
 set_tests_properties(benchmarks_doc PROPERTIES LABELS "bench;docs")
 if(TARGET hvg_bench_support)
   hvg_add_test(homology_test LABEL bench SOURCES bench/homology_test.cpp LIBS hvg_bench_support)
+else()
+  hvg_test_not_built(bench/homology_test.cpp)
 endif()
+
+# Fails listing any test/**/*_test.cpp that no target builds (globbed when the test runs, so a
+# file added since the last configure counts too).
+get_property(hvg_test_sources GLOBAL PROPERTY HVG_TEST_SOURCES)
+list(REMOVE_DUPLICATES hvg_test_sources)
+string(REPLACE ";" "\n" hvg_test_sources_text "${hvg_test_sources}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_sources_built.txt "${hvg_test_sources_text}\n")
+add_test(NAME test_sources_built
+         COMMAND ${CMAKE_COMMAND} -DTEST_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                 -DLIST=${CMAKE_CURRENT_BINARY_DIR}/test_sources_built.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_sources.cmake)
+set_tests_properties(test_sources_built PROPERTIES LABELS build)

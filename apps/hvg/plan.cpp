@@ -4,6 +4,7 @@
 
 #include "cli.h"
 #include "hvg/io/image.h"
+#include "output.h"
 #include "query.h"
 #include "robot.h"
 
@@ -62,8 +63,10 @@ int runPlan(const PlanArgs& a) {
       a.map, a.planner == "wastar" ? "wastar(w=" + exact(a.weight) + ")" : a.planner, a.post};
 
   PictureGeometry picture;
-  if (!a.svg.empty()) picture = drawQuery(robot, names, run, a.svg, true);
-  if (!a.png.empty()) picture = drawQuery(robot, names, run, a.png, false);
+  OutputFiles files;
+  if (!a.svg.empty()) picture = drawQuery(robot, names, run, files.stage(a.svg), true);
+  if (!a.png.empty()) picture = drawQuery(robot, names, run, files.stage(a.png), false);
+  files.commit();
   if (a.json) {
     nlohmann::ordered_json j = queryJson(grid, names, run);
     if (!a.svg.empty()) j["svg"] = a.svg;

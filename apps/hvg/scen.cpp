@@ -15,6 +15,7 @@
 #include "hvg/io/image.h"
 #include "hvg/io/movingai.h"
 #include "hvg/util/error.h"
+#include "output.h"
 #include "robot.h"
 
 namespace hvg::cli {
@@ -53,12 +54,6 @@ class Progress {
   bool enabled_;
   std::chrono::steady_clock::time_point last_{};
 };
-
-std::ofstream openOutput(const std::string& file) {
-  std::ofstream out(file);
-  if (!out) throw Error("cannot write " + file);
-  return out;
-}
 
 // The queries of the scenario that are planned: all of the first `total`, except those whose
 // start or goal the robot's inflation blocked (tooClose).
@@ -203,13 +198,14 @@ int runScen(const ScenArgs& a) {
   checkMethod(a);
   const RobotMap robot = loadRobotMap(a.map, {}, a.robot);
   const Batch b = readBatch(a, robot);
+  OutputFiles files;
   std::ofstream csv;
   std::ofstream paths;
   if (!a.csv.empty()) {
-    csv = openOutput(a.csv);
+    csv = files.open(a.csv);
     csv << "index,sx,sy,gx,gy,octile,grid_length,final_length,vertices,search_us,post_us\n";
   }
-  if (!a.paths.empty()) paths = openOutput(a.paths);
+  if (!a.paths.empty()) paths = files.open(a.paths);
 
   const unsigned jobs = jobCount(a, b.queries.size());
   PlanManyOptions options = planOptions(a, jobs);
@@ -232,8 +228,9 @@ int runScen(const ScenArgs& a) {
     if (csv.is_open()) writeCsvRow(csv, i, b.scenario[i], r);
     if (paths.is_open()) writePathLine(paths, r);
   }
-  if (csv.is_open() && !csv.flush()) throw Error("cannot write " + a.csv);
-  if (paths.is_open() && !paths.flush()) throw Error("cannot write " + a.paths);
+  if (csv.is_open()) closeWritten(csv, a.csv);
+  if (paths.is_open()) closeWritten(paths, a.paths);
+  files.commit();
   printSummary(a, robot, b, t, wall, jobs);
   if (t.invalid > 0) {
     std::cerr << "hvg scen: error: " << t.invalid << " final paths are invalid; the first, query "
