@@ -36,8 +36,6 @@ SearchResult AStar::search(const Vertex& start, const Vertex& goal, const StopCo
     id = expansion.parentOf(id, tag);
   }
   std::reverse(result.path.begin(), result.path.end());
-  const LatticeNode& g = nodes_[goalNode];
-  result.length = OctileLength{g.gs, g.gd}.value();
   return result;
 }
 

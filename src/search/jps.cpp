@@ -76,9 +76,8 @@ constexpr uint8_t kStartWedge1 = kStartTag + 2;
 // the pruned set of moves; docs/search.md derives the rules for the corner lattice.
 class JpsExpansion {
  public:
-  JpsExpansion(const Grid& grid, const LatticeTables& tables, StampedNodes<JpsCost>& nodes,
-               const Vertex& goal)
-      : grid_(grid), tables_(tables), nodes_(nodes), goal_(goal) {}
+  JpsExpansion(const Grid& grid, const LatticeTables& tables, const Vertex& goal)
+      : grid_(grid), tables_(tables), goal_(goal) {}
 
   template <class Relax>
   void start(uint32_t s, Relax& relax) {
@@ -118,8 +117,6 @@ class JpsExpansion {
             g.gd + (isDiagonal(d) ? j.steps : 0), static_cast<uint8_t>(d), j.x, j.y, node);
     }
   }
-
-  void setParent(uint32_t node, uint32_t parent) { nodes_[node].parent = parent; }
 
  private:
   // A jump from a vertex: where it stopped (a jump point or the goal) and after how many moves.
@@ -197,7 +194,6 @@ class JpsExpansion {
 
   const Grid& grid_;
   const LatticeTables& tables_;
-  StampedNodes<JpsCost>& nodes_;
   Vertex goal_;
 };
 
@@ -211,21 +207,27 @@ SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal,
                                      const StopCondition& stop) {
   SearchResult result;
   if (beginLatticeQuery(grid_, tables_, nodes_, start, goal, name(), result)) return result;
-  JpsExpansion expansion(grid_, tables_, nodes_, goal);
+  JpsExpansion expansion(grid_, tables_, goal);
   const uint32_t goalNode =
       runOctileSearch(expansion, tables_, nodes_, open_, start, goal, result, stop);
   if (goalNode == kUnreachable) return result;
 
-  // Jump points, goal to start, then every vertex between them.
+  // Jump points, goal to start (a closed node's slot holds its parent), then every vertex
+  // between them.
   const uint32_t row = static_cast<uint32_t>(tables_.width + 1);
   std::vector<Vertex> jumps;
-  for (uint32_t id = goalNode;; id = nodes_[id].parent) {
+  for (uint32_t id = goalNode;; id = nodes_[id].heap) {
     const uint32_t v = tables_.vertexOf(id);
     jumps.push_back(Vertex{static_cast<int32_t>(v % row), static_cast<int32_t>(v / row)});
-    if (nodes_[id].parent == id) break;
+    if (nodes_[id].heap == id) break;
   }
   std::reverse(jumps.begin(), jumps.end());
   result.found = true;
+  size_t vertices = 1;
+  for (size_t i = 1; i < jumps.size(); ++i)
+    vertices += static_cast<size_t>(
+        std::max(std::abs(jumps[i].x - jumps[i - 1].x), std::abs(jumps[i].y - jumps[i - 1].y)));
+  result.path.reserve(vertices);
   result.path.push_back(jumps.front());
   for (size_t i = 1; i < jumps.size(); ++i) {
     const Vertex a = jumps[i - 1];
@@ -238,8 +240,6 @@ SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal,
       throw Error("jps: internal error: jump points are not on one lattice line");
     for (int k = 1; k <= steps; ++k) result.path.push_back(Vertex{a.x + k * dx, a.y + k * dy});
   }
-  const JpsCost& g = nodes_[goalNode];
-  result.length = OctileLength{g.gs, g.gd}.value();
   return result;
 }
 

@@ -163,8 +163,8 @@ TEST(IndexedOpenList, PopsTheCurrentEntriesInTheOneOrder) {
         h[n] = {hp.first, hp.second};
       }
       g[n] = {gs, gd};
-      const auto eb = search_detail::BoundedOctileEntry::make(gs, gd, h[n], 1.0, n);
-      const auto ee = search_detail::OctileEntry::make(gs, gd, h[n], 1.0, n);
+      const auto eb = search_detail::BoundedOctileEntry::make(gs, gd, h[n], 1.0, n, n);
+      const auto ee = search_detail::OctileEntry::make(gs, gd, h[n], 1.0, n, n);
       if (open[n]) {
         bounded.update(eb, slotsB);
         exact.update(ee, slotsE);
@@ -178,10 +178,10 @@ TEST(IndexedOpenList, PopsTheCurrentEntriesInTheOneOrder) {
       uint32_t best = kNodes;
       for (uint32_t k = 0; k < kNodes; ++k) {
         if (!open[k]) continue;
-        const auto ek = search_detail::OctileEntry::make(g[k].first, g[k].second, h[k], 1.0, k);
+        const auto ek = search_detail::OctileEntry::make(g[k].first, g[k].second, h[k], 1.0, k, k);
         if (best == kNodes || search_detail::OctileEntry::before(
                                   ek, search_detail::OctileEntry::make(
-                                          g[best].first, g[best].second, h[best], 1.0, best)))
+                                          g[best].first, g[best].second, h[best], 1.0, best, best)))
           best = k;
       }
       ASSERT_EQ(exact.pop(slotsE).node, best) << "round " << round;
@@ -197,8 +197,9 @@ TEST(IndexedOpenList, PopsTheCurrentEntriesInTheOneOrder) {
 // a limit of 8 moves, far queries overflow, and every answer is A*'s.
 struct TinyLimitEntry : search_detail::BoundedOctileEntry {
   static constexpr int32_t kCountLimit = 8;
-  static TinyLimitEntry make(int32_t gs, int32_t gd, const OctileLength& h, double w, uint32_t n) {
-    return {search_detail::BoundedOctileEntry::make(gs, gd, h, w, n)};
+  static TinyLimitEntry make(int32_t gs, int32_t gd, const OctileLength& h, double w, uint32_t n,
+                             uint32_t parent) {
+    return {search_detail::BoundedOctileEntry::make(gs, gd, h, w, n, parent)};
   }
 };
 
@@ -222,17 +223,12 @@ TEST(OctileSearch, RerunsExactlyWhenCountsReachTheLimit) {
     SearchResult r1, r2;
     const uint32_t n1 =
         search_detail::runOctileSearch(expansion, tables, nodes, tiny, a, b, r1, {});
-    const search_detail::LatticeNode g1 =
-        n1 < tables.nodeCount() ? nodes[n1] : search_detail::LatticeNode{};
     const uint32_t n2 =
         search_detail::runOctileSearch(expansion, tables, nodes, normal, a, b, r2, {});
     ASSERT_EQ(n1, n2);
     ASSERT_EQ(r1.expanded, r2.expanded);
     ASSERT_EQ(r1.generated, r2.generated);
-    if (n2 < tables.nodeCount()) {
-      EXPECT_EQ(g1.gs, nodes[n2].gs);
-      EXPECT_EQ(g1.gd, nodes[n2].gd);
-    }
+    EXPECT_EQ(r1.length, r2.length);
   }
   EXPECT_GT(overflowed, 50);
 }

@@ -37,7 +37,7 @@ class AStar : public GridSearch {
   const Grid& grid_;
   double weight_;
   search_detail::LatticeTables tables_;
-  search_detail::LatticeNodes nodes_;      // 16 bytes a node; see LatticeTables for the numbering
+  search_detail::LatticeNodes nodes_;      // 8 bytes a node; see LatticeTables for the numbering
   search_detail::OctileOpenLists<> open_;  // weight 1
   search_detail::IndexedOpenList<search_detail::WeightedEntry> weightedOpen_;  // weight > 1
 };

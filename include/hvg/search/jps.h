@@ -19,16 +19,6 @@
 
 namespace hvg {
 
-namespace search_detail {
-/// A jump point's cost, the jump point it was reached from and its open-list position.
-struct JpsCost {
-  int32_t gs;
-  int32_t gd;
-  uint32_t parent;
-  uint32_t heap;
-};
-}  // namespace search_detail
-
 /// Optimal octile paths (the same lengths as AStar with weight 1), found by expanding jump points
 /// only. The returned path lists every lattice vertex, start to goal (each step one allowed move).
 /// expanded and generated count jump points. The grid must outlive the search; edits to it are
@@ -45,7 +35,7 @@ class JumpPointSearch : public GridSearch {
  private:
   const Grid& grid_;
   search_detail::LatticeTables tables_;
-  search_detail::StampedNodes<search_detail::JpsCost> nodes_;
+  search_detail::LatticeNodes nodes_;  // 8 bytes a node: open-list position, then parent
   search_detail::OctileOpenLists<> open_;
 };
 

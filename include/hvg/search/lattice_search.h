@@ -19,11 +19,12 @@ struct OctileCost {
   int32_t gs;  ///< straight moves
   int32_t gd;  ///< diagonal moves
 };
-/// A* and weighted A*'s node: its cost and where its open-list entry is (IndexedOpenList).
+/// The node of A*, weighted A* and JPS (8 bytes with its stamp word). Its cost lives in its
+/// open-list entry while it is open and is never read once it is closed, so the one field is,
+/// while open, where its entry is in the open list and, once closed, the node its g came from
+/// (the popped entry's parent; JPS walks these back, A* reads its parents from the tags).
 struct LatticeNode {
-  int32_t gs;     ///< straight moves
-  int32_t gd;     ///< diagonal moves
-  uint32_t heap;  ///< position in the open list while open
+  uint32_t heap;  ///< open: position in the open list; closed: the parent node
 };
 using LatticeNodes = StampedNodes<LatticeNode>;
 
@@ -48,26 +49,24 @@ bool beginLatticeQuery(const Grid& grid, LatticeTables& tables, Nodes& nodes, co
   return true;
 }
 
-/// Runs A* on the nodes (Payload has the int32 fields gs and gd and the uint32 field heap) the
-/// expansion policy generates: pops the best open node, closes it, stops at the goal vertex, and
-/// lets the policy offer successors. An improved open node is moved up in the open list, never
-/// pushed twice.
+/// Runs A* on the nodes the expansion policy generates: pops the best open node, closes it
+/// (keeping the entry's parent in its slot), stops at the goal vertex, and lets the policy offer
+/// successors. An improved open node is moved up in the open list, never pushed twice. A node's
+/// cost is read from its entry (Entry has the int32 fields gs and gd).
 ///
 /// Expansion provides
 ///   template <class Relax> void start(uint32_t v, Relax& relax);   // the start node(s)
 ///   template <class Relax> void expand(uint32_t node, uint32_t v, int x, int y, OctileCost g,
 ///                                      uint8_t tag, Relax& relax);
-///   void setParent(uint32_t node, uint32_t parent);
 /// and calls relax(node, gs, gd, tag, x, y, parent) for each successor (x, y) of node: the
 /// successor is opened (or improved) if it is not closed and strictly shorter than before.
-/// Returns the goal's node, kUnreachable, or kCountsTooLarge if a cost reached
-/// Entry::kCountLimit (the caller then reruns with an entry type without that limit). When
-/// \p stop fires it returns kUnreachable with result.stopped set.
-template <class Entry, class Expansion, class Payload>
-uint32_t runLatticeSearch(Expansion& expansion, const LatticeTables& tables,
-                          StampedNodes<Payload>& nodes, IndexedOpenList<Entry>& open,
-                          const Vertex& start, const Vertex& goal, double weight,
-                          SearchResult& result, const StopCondition& stop) {
+/// Returns the goal's node (result.length set), kUnreachable, or kCountsTooLarge if a cost
+/// reached Entry::kCountLimit (the caller then reruns with an entry type without that limit).
+/// When \p stop fires it returns kUnreachable with result.stopped set.
+template <class Entry, class Expansion>
+uint32_t runLatticeSearch(Expansion& expansion, const LatticeTables& tables, LatticeNodes& nodes,
+                          IndexedOpenList<Entry>& open, const Vertex& start, const Vertex& goal,
+                          double weight, SearchResult& result, const StopCondition& stop) {
   nodes.nextQuery();
   open.clear();
   const uint32_t row = static_cast<uint32_t>(tables.width + 1);
@@ -76,16 +75,15 @@ uint32_t runLatticeSearch(Expansion& expansion, const LatticeTables& tables,
                    uint32_t parent) {
     if (nodes.isClosed(id)) return;
     const bool isOpen = nodes.isOpen(id);
-    Payload& p = nodes[id];
-    if (isOpen && compareOctile({gs, gd}, {p.gs, p.gd}) >= 0) return;
+    if (isOpen) {
+      const Entry& current = open.at(nodes[id].heap);
+      if (compareOctile({gs, gd}, {current.gs, current.gd}) >= 0) return;
+    }
     const OctileLength h = octileDistance(Vertex{x, y}, goal);
     if constexpr (Entry::kCountLimit < INT32_MAX)  // a power of two
       tooLarge |= ((gs | gd | h.straight | h.diagonal) & ~int64_t{Entry::kCountLimit - 1}) != 0;
-    p.gs = gs;
-    p.gd = gd;
     nodes.setOpen(id, tag);
-    expansion.setParent(id, parent);
-    const Entry e = Entry::make(gs, gd, h, weight, id);
+    const Entry e = Entry::make(gs, gd, h, weight, id, parent);
     if (isOpen)
       open.update(e, nodes);
     else
@@ -101,13 +99,16 @@ uint32_t runLatticeSearch(Expansion& expansion, const LatticeTables& tables,
     }
     const Entry top = open.pop(nodes);
     nodes.setClosed(top.node);
+    nodes[top.node].heap = top.parent;
     ++result.expanded;
     const uint32_t v = tables.vertexOf(top.node);
     const int x = static_cast<int>(v % row);
     const int y = static_cast<int>(v / row);
-    if (x == goal.x && y == goal.y) return top.node;
-    const OctileCost g{nodes[top.node].gs, nodes[top.node].gd};
-    expansion.expand(top.node, v, x, y, g, nodes.tag(top.node), relax);
+    if (x == goal.x && y == goal.y) {
+      result.length = OctileLength{top.gs, top.gd}.value();
+      return top.node;
+    }
+    expansion.expand(top.node, v, x, y, OctileCost{top.gs, top.gd}, nodes.tag(top.node), relax);
   }
   return tooLarge ? kCountsTooLarge : kUnreachable;
 }
@@ -123,11 +124,10 @@ struct OctileOpenLists {
 /// runLatticeSearch with exact octile f: with BoundedOctileEntry, rerun with OctileEntry if a
 /// count of g or h reaches its limit. The two give the same expansions wherever both apply; the
 /// rerun only costs time (maps of millions of cells whose paths are millions of moves).
-template <class Expansion, class Payload, class Bounded>
-uint32_t runOctileSearch(Expansion& expansion, const LatticeTables& tables,
-                         StampedNodes<Payload>& nodes, OctileOpenLists<Bounded>& open,
-                         const Vertex& start, const Vertex& goal, SearchResult& result,
-                         const StopCondition& stop) {
+template <class Expansion, class Bounded>
+uint32_t runOctileSearch(Expansion& expansion, const LatticeTables& tables, LatticeNodes& nodes,
+                         OctileOpenLists<Bounded>& open, const Vertex& start, const Vertex& goal,
+                         SearchResult& result, const StopCondition& stop) {
   const uint32_t found =
       runLatticeSearch(expansion, tables, nodes, open.bounded, start, goal, 1.0, result, stop);
   if (found != kCountsTooLarge) return found;
@@ -178,8 +178,6 @@ struct LatticeExpansion {
             y + kDirY[d], node);
     }
   }
-
-  void setParent(uint32_t, uint32_t) {}
 
   /// The node a path through `node` came from (node must not be a start node).
   uint32_t parentOf(uint32_t node, uint8_t tag) const {

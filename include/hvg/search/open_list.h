@@ -14,7 +14,8 @@
 namespace hvg::search_detail {
 
 /// A* (weight 1) and JPS when a count reaches BoundedOctileEntry's limit: f = g + h and g as
-/// exact octile counts, f also as a double to compare fast (compareOctileFiltered).
+/// exact octile counts, f also as a double to compare fast (compareOctileFiltered). `parent` is
+/// the node the entry's g came from (the search's node memory keeps it once the node is closed).
 struct OctileEntry {
   static constexpr int32_t kCountLimit = INT32_MAX;  ///< exact for every count (below 2^31)
   double f;
@@ -24,12 +25,13 @@ struct OctileEntry {
   int32_t gs;
   int32_t gd;
   uint32_t node;
+  uint32_t parent;
 
   static OctileEntry make(int32_t gs, int32_t gd, const OctileLength& h, double /*weight*/,
-                          uint32_t node) {
+                          uint32_t node, uint32_t parent) {
     const int32_t fs = gs + static_cast<int32_t>(h.straight);
     const int32_t fd = gd + static_cast<int32_t>(h.diagonal);
-    return {fs + fd * kSqrt2, gs + gd * kSqrt2, fs, fd, gs, gd, node};
+    return {fs + fd * kSqrt2, gs + gd * kSqrt2, fs, fd, gs, gd, node, parent};
   }
   static bool sameF(const OctileEntry& a, const OctileEntry& b) {
     return a.fs == b.fs && a.fd == b.fd;
@@ -59,18 +61,31 @@ struct RealEntry {
   }
 };
 
-/// A* (weight 1) and JPS while every count stays below kCountLimit: f and g as doubles only, in
-/// RealEntry's order. Below that bound two different octile lengths differ by more than their
-/// rounding errors (docs/search.md, "Exact costs"), so comparing the doubles is the exact
-/// comparison. The search checks the bound on every successor and reruns with OctileEntry if it
-/// is ever exceeded.
-struct BoundedOctileEntry : RealEntry {
+/// A* (weight 1) and JPS while every count stays below kCountLimit: f and g as doubles, in
+/// RealEntry's order, and g's exact counts. Below that bound two different octile lengths differ
+/// by more than their rounding errors (docs/search.md, "Exact costs"), so comparing the doubles
+/// is the exact comparison. The search checks the bound on every successor and reruns with
+/// OctileEntry if it is ever exceeded. The counts live here rather than in the node memory: an
+/// open node's cost is its entry's, and a closed node's is never read again.
+struct BoundedOctileEntry {
   static constexpr int32_t kCountLimit = int32_t{1} << 22;  ///< for every count of g and h
+  double f;
+  double g;
+  int32_t gs;
+  int32_t gd;
+  uint32_t node;
+  uint32_t parent;
 
   static BoundedOctileEntry make(int32_t gs, int32_t gd, const OctileLength& h, double weight,
-                                 uint32_t node) {
-    const OctileEntry e = OctileEntry::make(gs, gd, h, weight, node);
-    return {{e.f, e.g, node}};
+                                 uint32_t node, uint32_t parent) {
+    const OctileEntry e = OctileEntry::make(gs, gd, h, weight, node, parent);
+    return {e.f, e.g, gs, gd, node, parent};
+  }
+  static bool sameF(const BoundedOctileEntry& a, const BoundedOctileEntry& b) { return a.f == b.f; }
+  static bool before(const BoundedOctileEntry& a, const BoundedOctileEntry& b) {
+    if (a.f != b.f) return a.f < b.f;
+    if (a.g != b.g) return a.g > b.g;
+    return a.node < b.node;
   }
 };
 
@@ -81,10 +96,11 @@ struct WeightedEntry {
   int32_t gs;
   int32_t gd;
   uint32_t node;
+  uint32_t parent;
 
   static WeightedEntry make(int32_t gs, int32_t gd, const OctileLength& h, double weight,
-                            uint32_t node) {
-    return {gs + gd * kSqrt2 + weight * h.value(), gs, gd, node};
+                            uint32_t node, uint32_t parent) {
+    return {gs + gd * kSqrt2 + weight * h.value(), gs, gd, node, parent};
   }
   static bool sameF(const WeightedEntry& a, const WeightedEntry& b) { return a.f == b.f; }
   static bool before(const WeightedEntry& a, const WeightedEntry& b) {
@@ -108,6 +124,8 @@ class IndexedOpenList {
   bool empty() const { return heap_.empty(); }
   size_t size() const { return heap_.size(); }
   void clear() { heap_.clear(); }
+  /// The entry at a position (a node's `heap` field while it is in the list).
+  const Entry& at(uint32_t position) const { return heap_[position]; }
 
   /// Adds the entry of a node that is not in the list.
   template <class Nodes>
