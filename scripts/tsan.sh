@@ -6,7 +6,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HVG_TSAN_BUILD_DIR:-$ROOT/build-tsan}"
 LOG="${HVG_TSAN_LOG:-$BUILD/tsan.log}"
-TARGETS=(thread_pool_test hvg_test shared_grid_test shared_engine_test pool_lifetime_test
+TARGETS=(thread_pool_test hvg_test shared_grid_test shared_engine_test pool_lifetime_test shared_search_test
          hvg_path_simplifier_test grid_hvg_planner_test grid_validity_test)
 
 if [ ! -f "$BUILD/build.ninja" ]; then

@@ -52,11 +52,7 @@ struct Rows {
 }  // namespace
 
 Anya::Anya(const Grid& grid) : grid_(grid) {
-  const uint64_t v =
-      static_cast<uint64_t>(grid.width() + 1) * static_cast<uint64_t>(grid.height() + 1);
-  if (v >= (uint64_t{1} << 31))
-    throw Error("the grid is too large for ANYA (more than 2^31 vertices)");
-  roots_.resize(static_cast<size_t>(v));
+  search_detail::checkVertexLimit(grid, "anya", kMaxVerticesLog2);
 }
 
 double Anya::heuristic(const Node& n) const {
@@ -318,6 +314,7 @@ void Anya::expandCone(uint32_t m) {
 }
 
 SearchResult Anya::search(const Vertex& start, const Vertex& goal, const StopCondition& stop) {
+  const search_detail::InUseGuard busy(inUse_, name());
   search_detail::checkEndpoint(grid_, start, "start", name());
   search_detail::checkEndpoint(grid_, goal, "goal", name());
   SearchResult result;
@@ -326,6 +323,9 @@ SearchResult Anya::search(const Vertex& start, const Vertex& goal, const StopCon
     result.path = {start};
     return result;
   }
+  const size_t vertices =
+      static_cast<size_t>(grid_.width() + 1) * static_cast<size_t>(grid_.height() + 1);
+  if (roots_.size() != vertices) roots_.resize(vertices);
   roots_.nextQuery();
   goal_ = goal;
   nodes_.clear();

@@ -10,13 +10,14 @@ namespace hvg {
 
 using namespace search_detail;
 
-AStar::AStar(const Grid& grid, double weight) : grid_(grid), weight_(weight), tables_(grid) {
+AStar::AStar(const Grid& grid, double weight) : grid_(grid), weight_(weight) {
   if (!std::isfinite(weight) || weight < 1.0)
     throw Error("astar: weight must be a finite number >= 1, got " + std::to_string(weight));
-  nodes_.resize(tables_.nodeCount());
+  checkVertexLimit(grid, weight == 1.0 ? "astar" : "wastar", kMaxVerticesLog2);
 }
 
 SearchResult AStar::search(const Vertex& start, const Vertex& goal, const StopCondition& stop) {
+  const InUseGuard busy(inUse_, name());
   SearchResult result;
   if (beginLatticeQuery(grid_, tables_, nodes_, start, goal, name(), result)) return result;
   LatticeExpansion expansion(tables_);

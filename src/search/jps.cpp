@@ -107,7 +107,7 @@ class JpsExpansion {
     } else {
       dirs = static_cast<uint8_t>((1U << dir) | forcedDirs(m, dir));
     }
-    dirs &= tables_.moves[v];
+    dirs &= tables_.moves(v);
     for (int d = 0; d < 8; ++d) {
       if (!((dirs >> d) & 1U)) continue;
       if (dir < kStartAll && !turnAllowed(m, dir, d)) continue;
@@ -183,7 +183,7 @@ class JpsExpansion {
       const uint8_t m = tables_.mask[v];
       // A diagonal entering a pinch can leave it only backwards: a dead end.
       if (isPinchMask(m)) return j;
-      const uint8_t mv = tables_.moves[v];
+      const uint8_t mv = tables_.moves(v);
       if (((mv >> horizontal) & 1U) && jumpStraight(x, y, horizontal).found)
         return Jump{true, x, y, steps};
       if (((mv >> vertical) & 1U) && jumpStraight(x, y, vertical).found)
@@ -199,12 +199,13 @@ class JpsExpansion {
 
 }  // namespace
 
-JumpPointSearch::JumpPointSearch(const Grid& grid) : grid_(grid), tables_(grid) {
-  nodes_.resize(tables_.nodeCount());
+JumpPointSearch::JumpPointSearch(const Grid& grid) : grid_(grid) {
+  checkVertexLimit(grid, "jps", kMaxVerticesLog2);
 }
 
 SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal,
                                      const StopCondition& stop) {
+  const InUseGuard busy(inUse_, name());
   SearchResult result;
   if (beginLatticeQuery(grid_, tables_, nodes_, start, goal, name(), result)) return result;
   JpsExpansion expansion(grid_, tables_, goal);

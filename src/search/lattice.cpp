@@ -39,56 +39,60 @@ OctileLength octileDistance(const Vertex& a, const Vertex& b) {
 
 namespace search_detail {
 
-namespace {
-
-// canMove from the four cells around a vertex: a diagonal needs the cell it crosses free, a
-// straight move one of the two cells beside its edge.
-uint8_t movesOf(uint8_t mask) {
-  const bool sw = !(mask & kCellSW), se = !(mask & kCellSE), nw = !(mask & kCellNW),
-             ne = !(mask & kCellNE);
-  const bool allowed[8] = {ne || se, ne, nw || ne, nw, nw || sw, sw, sw || se, se};
-  uint8_t m = 0;
-  for (int d = 0; d < 8; ++d)
-    if (allowed[d]) m = static_cast<uint8_t>(m | (1U << d));
-  return m;
+void checkVertexLimit(const Grid& grid, const char* searchName, int log2Vertices) {
+  const uint64_t vertices =
+      static_cast<uint64_t>(grid.width() + 1) * static_cast<uint64_t>(grid.height() + 1);
+  const uint64_t limit = uint64_t{1} << log2Vertices;
+  if (vertices > limit)
+    throw Error(std::string(searchName) + ": the " + std::to_string(grid.width()) + " x " +
+                std::to_string(grid.height()) + " grid has " + std::to_string(vertices) +
+                " lattice vertices, more than the 2^" + std::to_string(log2Vertices) + " (" +
+                std::to_string(limit) + ") this search supports");
 }
-
-}  // namespace
 
 LatticeTables::LatticeTables(const Grid& grid) { build(grid); }
 
 bool LatticeTables::refresh(const Grid& grid) {
-  if (grid.revision() == revision && grid.width() == width && grid.height() == height) return false;
+  if (!stale(grid)) return false;
   build(grid);
   return true;
 }
 
 void LatticeTables::build(const Grid& grid) {
+  // Node ids (at most two per vertex) are 32 bits; the searches check their own, smaller limits
+  // (checkVertexLimit) when they are made.
+  checkVertexLimit(grid, "grid search", 31);
   width = grid.width();
   height = grid.height();
   revision = grid.revision();
-  // Nodes (at most two per vertex) and move counts below 2^31 keep every index and exact
-  // comparison safe.
-  const uint64_t vertices = static_cast<uint64_t>(width + 1) * static_cast<uint64_t>(height + 1);
-  if (vertices > (uint64_t{1} << 29))
-    throw Error("grid search: the " + std::to_string(width) + " x " + std::to_string(height) +
-                " grid has more than 2^29 lattice vertices");
+  const uint64_t vertices = vertexCount();
   mask.assign(vertices, 0);
-  moves.assign(vertices, 0);
   pinchBits_.assign((vertices + 63) / 64, 0);
   pinchRank_.assign(pinchBits_.size(), 0);
   pinchVertex_.clear();
-  for (int y = 0; y <= height; ++y)
-    for (int x = 0; x <= width; ++x) {
-      const uint32_t i = index(x, y);
-      const uint8_t m = grid.vertexMask(x, y);
-      mask[i] = m;
-      moves[i] = movesOf(m);
-      if (isPinchMask(m)) {
+  // Vertex row y, 63 vertices x0 .. x0 + 62 at a time: bit k of `below` / `above` is cell
+  // x0 - 1 + k of cell row y - 1 / y, so vertex x0 + k has SW, SE = bits k, k + 1 of below and
+  // NW, NE = bits k, k + 1 of above.
+  for (int y = 0; y <= height; ++y) {
+    const Grid::LineView rowBelow = grid.row(y - 1);
+    const Grid::LineView rowAbove = grid.row(y);
+    for (int x0 = 0; x0 <= width; x0 += 63) {
+      const uint64_t below = rowBelow.word(x0 - 1);
+      const uint64_t above = rowAbove.word(x0 - 1);
+      const int n = std::min(63, width + 1 - x0);
+      uint8_t* out = &mask[index(x0, y)];
+      for (int k = 0; k < n; ++k)
+        out[k] = static_cast<uint8_t>(((below >> k) & 3U) | ((above >> k) & 3U) << 2);
+      const uint64_t sw = below, se = below >> 1, nw = above, ne = above >> 1;
+      uint64_t pinches = ((sw & ne & ~se & ~nw) | (se & nw & ~sw & ~ne)) &
+                         (n == 63 ? ~uint64_t{0} >> 1 : (uint64_t{1} << n) - 1);
+      for (; pinches; pinches &= pinches - 1) {
+        const uint32_t i = index(x0 + __builtin_ctzll(pinches), y);
         pinchBits_[i >> 6] |= uint64_t{1} << (i & 63);
         pinchVertex_.push_back(i);
       }
     }
+  }
   uint32_t rank = 0;
   for (size_t b = 0; b < pinchBits_.size(); ++b) {
     pinchRank_[b] = rank;

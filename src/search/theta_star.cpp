@@ -27,8 +27,8 @@ inline double latticeDistance(const Vertex& a, const Vertex& b) {
 }  // namespace
 
 AnyAngleLatticeSearch::AnyAngleLatticeSearch(const Grid& grid, bool lazy)
-    : grid_(grid), lazy_(lazy), tables_(grid) {
-  states_.resize(tables_.nodeCount());
+    : grid_(grid), lazy_(lazy) {
+  checkVertexLimit(grid, lazy ? "lazytheta" : "theta", kMaxVerticesLog2);
 }
 
 Vertex AnyAngleLatticeSearch::vertexOf(uint32_t state) const {
@@ -53,6 +53,7 @@ bool AnyAngleLatticeSearch::mayLeave(uint32_t s, int dx, int dy) const {
 
 SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& goal,
                                            const StopCondition& stop) {
+  const InUseGuard busy(inUse_, name());
   SearchResult result;
   if (beginLatticeQuery(grid_, tables_, states_, start, goal, name(), result)) return result;
   states_.nextQuery();
@@ -91,7 +92,7 @@ SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& go
         // cells decide both ways), so they are v's own moves, and none leaves the map.
         const bool pinch = isPinchMask(tables_.mask[vi]);
         const int wedge = tables_.wedgeOf(e.node);
-        const uint8_t in = tables_.moves[vi];
+        const uint8_t in = tables_.moves(vi);
         for (int d = 0; d < 8; ++d) {
           if (!((in >> d) & 1U)) continue;
           if (pinch && wedgeEntered(vi, kDirX[d], kDirY[d]) != wedge) continue;
@@ -122,7 +123,7 @@ SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& go
     const uint32_t pp = cur.parent;
     const Vertex pv = vertexOf(pp);
     const double ppg = states_[pp].g;
-    const uint8_t moves = tables_.moves[vi];
+    const uint8_t moves = tables_.moves(vi);
     for (int d = 0; d < 8; ++d) {
       if (!((moves >> d) & 1U) || !mayLeave(e.node, kDirX[d], kDirY[d])) continue;
       const Vertex n{v.x + kDirX[d], v.y + kDirY[d]};

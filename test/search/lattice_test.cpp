@@ -33,7 +33,7 @@ TEST(LatticeTables, MasksMovesAndNodeNumbers) {
         const uint32_t v = t.index(x, y);
         ASSERT_EQ(t.mask[v], g.vertexMask(x, y));
         for (int d = 0; d < 8; ++d)
-          ASSERT_EQ(((t.moves[v] >> d) & 1U) != 0, canMove(g, {x, y}, d)) << x << "," << y;
+          ASSERT_EQ(((t.moves(v) >> d) & 1U) != 0, canMove(g, {x, y}, d)) << x << "," << y;
         ASSERT_EQ(t.node(v, 0), v);
         ASSERT_EQ(t.vertexOf(v), v);
         ASSERT_TRUE(nodes.insert(v).second);
@@ -61,8 +61,20 @@ TEST(LatticeTables, RefreshNoticesEdits) {
   EXPECT_FALSE(t.refresh(g));
   const LatticeTables fresh(g);
   EXPECT_EQ(t.mask, fresh.mask);
-  EXPECT_EQ(t.moves, fresh.moves);
   EXPECT_EQ(t.nodeCount(), fresh.nodeCount());
+  for (uint32_t n = 0; n < t.nodeCount(); ++n) ASSERT_EQ(t.vertexOf(n), fresh.vertexOf(n));
+}
+
+// Tables made empty are stale until the first refresh, which builds them as the grid is.
+TEST(LatticeTables, EmptyTablesAreBuiltByTheFirstRefresh) {
+  const Grid g = test::randomGrid(70, 9, 0.4, 2);
+  LatticeTables t;
+  EXPECT_TRUE(t.stale(g));
+  EXPECT_TRUE(t.refresh(g));
+  EXPECT_FALSE(t.stale(g));
+  const LatticeTables built(g);
+  EXPECT_EQ(t.mask, built.mask);
+  EXPECT_EQ(t.nodeCount(), built.nodeCount());
 }
 
 // The integer walk agrees with the exact segment check on every pair of vertices of small maps

@@ -11,6 +11,7 @@
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
 #include "hvg/search/grid_search.h"
+#include "hvg/search/in_use.h"
 #include "hvg/search/node_memory.h"
 #include "hvg/search/open_list.h"
 
@@ -20,7 +21,11 @@ namespace hvg {
 /// lattice vertex is sized once per grid and reused across queries.
 class Anya : public GridSearch {
  public:
-  /// Throws hvg::Error if the grid is too large to index (more than 2^31 vertices).
+  /// The largest grid it takes: 2^31 lattice vertices, (W + 1)(H + 1) (32-bit vertex indices;
+  /// docs/limits.md).
+  static constexpr int kMaxVerticesLog2 = 31;
+  /// Throws hvg::Error naming the search if the grid has more than 2^kMaxVerticesLog2 lattice
+  /// vertices.
   explicit Anya(const Grid& grid);
 
   using GridSearch::search;
@@ -69,6 +74,7 @@ class Anya : public GridSearch {
   // Root history: the best g per lattice vertex in this query (seen = reached as a root).
   search_detail::StampedNodes<double> roots_;
   size_t generated_ = 0;
+  search_detail::InUseFlag inUse_;
 };
 
 }  // namespace hvg

@@ -10,6 +10,7 @@
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
 #include "hvg/search/grid_search.h"
+#include "hvg/search/in_use.h"
 #include "hvg/search/lattice.h"
 #include "hvg/search/lattice_search.h"
 #include "hvg/search/node_memory.h"
@@ -24,7 +25,11 @@ namespace hvg {
 /// must outlive the search; edits to it (Grid::setBlocked) are noticed at the next query.
 class AStar : public GridSearch {
  public:
-  /// Throws hvg::Error if weight < 1 (or not finite) or the grid is too large to index.
+  /// The largest grid it takes: 2^29 lattice vertices, (W + 1)(H + 1) (node ids and exact
+  /// move counts stay below 2^31; docs/limits.md).
+  static constexpr int kMaxVerticesLog2 = 29;
+  /// Throws hvg::Error if weight < 1 (or not finite), or, naming the search, if the grid has
+  /// more than 2^kMaxVerticesLog2 lattice vertices. Its tables are built at the first query.
   explicit AStar(const Grid& grid, double weight = 1.0);
 
   using GridSearch::search;
@@ -40,6 +45,7 @@ class AStar : public GridSearch {
   search_detail::LatticeNodes nodes_;      // 8 bytes a node; see LatticeTables for the numbering
   search_detail::OctileOpenLists<> open_;  // weight 1
   search_detail::IndexedOpenList<search_detail::WeightedEntry> weightedOpen_;  // weight > 1
+  search_detail::InUseFlag inUse_;
 };
 
 }  // namespace hvg

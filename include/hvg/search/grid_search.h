@@ -24,14 +24,21 @@ struct SearchResult {
   size_t lineOfSightFailures = 0;  ///< of which blocked
   /// The stop condition fired before the search finished: found is false and path empty.
   bool stopped = false;
+  /// Microseconds this query spent building the search's per-map tables (the lattice tables,
+  /// JPS's jump rays), included in its time: on the first query after construction or an edit
+  /// of the grid (Grid::revision()), 0 when they were current.
+  double tableMicros = 0.0;
 };
 
 /// A search between two lattice vertices of a grid (the grid must outlive it); see
-/// planners.h for the searches by name.
+/// planners.h for the searches by name. One search object serves one call at a time (it reuses
+/// its memory across queries): the library's searches throw hvg::Error from a search() called
+/// while another call on the same object runs (use one object per thread).
 class GridSearch {
  public:
   virtual ~GridSearch() = default;
-  /// Throws hvg::Error if start or goal is outside the map or touches no free cell.
+  /// Throws hvg::Error if start or goal is outside the map or touches no free cell, or if
+  /// another call on this object is running.
   SearchResult search(const Vertex& start, const Vertex& goal) {
     return search(start, goal, StopCondition{});
   }

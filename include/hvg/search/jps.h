@@ -12,6 +12,7 @@
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
 #include "hvg/search/grid_search.h"
+#include "hvg/search/in_use.h"
 #include "hvg/search/lattice.h"
 #include "hvg/search/lattice_search.h"
 #include "hvg/search/node_memory.h"
@@ -25,7 +26,11 @@ namespace hvg {
 /// noticed at the next query.
 class JumpPointSearch : public GridSearch {
  public:
-  /// Throws hvg::Error if the grid is too large to index.
+  /// The largest grid it takes: 2^29 lattice vertices, (W + 1)(H + 1) (node ids and exact
+  /// move counts stay below 2^31; docs/limits.md).
+  static constexpr int kMaxVerticesLog2 = 29;
+  /// Throws hvg::Error naming the search if the grid has more than 2^kMaxVerticesLog2 lattice
+  /// vertices. Its tables are built at the first query.
   explicit JumpPointSearch(const Grid& grid);
 
   using GridSearch::search;
@@ -37,6 +42,7 @@ class JumpPointSearch : public GridSearch {
   search_detail::LatticeTables tables_;
   search_detail::LatticeNodes nodes_;  // 8 bytes a node: open-list position, then parent
   search_detail::OctileOpenLists<> open_;
+  search_detail::InUseFlag inUse_;
 };
 
 }  // namespace hvg

@@ -40,19 +40,52 @@ namespace search_detail {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
 
-/// Per-grid facts the lattice searches read on every move, built once per grid revision: the
-/// vertex mask (Grid::vertexMask), the directions a move may leave by (canMove) as bits, and the
-/// node numbering: vertex v (wedge 0) is node v, wedge 1 of the k-th pinch vertex is node V + k.
-struct LatticeTables {
-  int width = 0;               ///< vertices per row minus one (the grid's width)
-  int height = 0;              ///< the grid's height
-  uint64_t revision = 0;       ///< Grid::revision() the tables were built from
-  std::vector<uint8_t> mask;   ///< VertexCell bits, index y * (width + 1) + x
-  std::vector<uint8_t> moves;  ///< bit d set iff canMove(grid, v, d)
+/// The directions a move may leave a vertex by (bit d: canMove in direction d), from its vertex
+/// mask: a diagonal needs the cell it crosses free, a straight move one of the two cells beside
+/// its edge.
+constexpr uint8_t movesOfMask(uint8_t mask) {
+  const bool sw = !(mask & kCellSW), se = !(mask & kCellSE), nw = !(mask & kCellNW),
+             ne = !(mask & kCellNE);
+  return static_cast<uint8_t>((ne || se) | ne << 1 | (nw || ne) << 2 | nw << 3 | (nw || sw) << 4 |
+                              sw << 5 | (sw || se) << 6 | se << 7);
+}
 
+/// movesOfMask of every mask, to look up.
+struct MoveTable {
+  uint8_t bits[16];  ///< bits[m] = movesOfMask(m)
+  constexpr MoveTable() : bits() {
+    for (int m = 0; m < 16; ++m) bits[m] = movesOfMask(static_cast<uint8_t>(m));
+  }
+};
+inline constexpr MoveTable kMoveTable{};
+
+/// Throws hvg::Error naming the search if the grid has more than 2^log2Vertices lattice
+/// vertices (the most the search's node numbering and exact counts allow; docs/limits.md).
+void checkVertexLimit(const Grid& grid, const char* searchName, int log2Vertices);
+
+/// Per-grid facts the lattice searches read on every move, built at the first query after
+/// construction or an edit (Grid::revision()): the vertex mask (Grid::vertexMask; the allowed
+/// moves are movesOfMask of it) and the node numbering: vertex v (wedge 0) is node v, wedge 1 of
+/// the k-th pinch vertex is node V + k. About 1.1 bytes a vertex.
+struct LatticeTables {
+  int width = -1;             ///< vertices per row minus one (the grid's width); -1: not built
+  int height = -1;            ///< the grid's height
+  uint64_t revision = 0;      ///< Grid::revision() the tables were built from
+  std::vector<uint8_t> mask;  ///< VertexCell bits, index y * (width + 1) + x
+
+  /// Empty tables: the first refresh builds them.
+  LatticeTables() = default;
+  /// The tables of grid, built now.
   explicit LatticeTables(const Grid& grid);
-  /// Rebuilds the tables if the grid changed since they were built; true if it did.
+  /// Whether the tables are not those of the grid as it is (never built, or built from another
+  /// size or revision).
+  bool stale(const Grid& grid) const {
+    return grid.revision() != revision || grid.width() != width || grid.height() != height;
+  }
+  /// Rebuilds the tables if they are stale; true if it did.
   bool refresh(const Grid& grid);
+  /// The directions a move may leave vertex v by (bit d: canMove in direction d).
+  uint8_t moves(uint32_t v) const { return kMoveTable.bits[mask[v]]; }
 
   uint32_t index(int x, int y) const {
     return static_cast<uint32_t>(y) * static_cast<uint32_t>(width + 1) + static_cast<uint32_t>(x);

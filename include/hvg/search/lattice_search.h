@@ -3,6 +3,7 @@
 // template parameter so that the inner loop stays inlined. See docs/search.md.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 
 #include "hvg/domain/grid.h"
@@ -35,18 +36,34 @@ constexpr uint32_t kUnreachable = UINT32_MAX;
 constexpr uint32_t kCountsTooLarge = UINT32_MAX - 1;  ///< Entry::kCountLimit was exceeded
 
 /// What every lattice search does first: checks both endpoints (hvg::Error naming the search),
-/// rebuilds the tables and resizes the node memory if the grid changed, and answers start ==
-/// goal. Returns true if the query is answered.
-template <class Nodes>
+/// builds the tables, resizes the node memory and calls alsoBuild() (a search's own per-map
+/// tables) if they are stale (first query, or the grid changed; result.tableMicros says how
+/// long it took), and answers start == goal. Returns true if the query is answered.
+template <class Nodes, class AlsoBuild>
 bool beginLatticeQuery(const Grid& grid, LatticeTables& tables, Nodes& nodes, const Vertex& start,
-                       const Vertex& goal, const char* searchName, SearchResult& result) {
+                       const Vertex& goal, const char* searchName, SearchResult& result,
+                       AlsoBuild&& alsoBuild) {
   checkEndpoint(grid, start, "start", searchName);
   checkEndpoint(grid, goal, "goal", searchName);
-  if (tables.refresh(grid)) nodes.resize(tables.nodeCount());
+  if (tables.stale(grid)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    tables.refresh(grid);
+    nodes.resize(tables.nodeCount());
+    alsoBuild();
+    result.tableMicros =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  }
   if (!(start == goal)) return false;
   result.found = true;
   result.path = {start};
   return true;
+}
+
+/// beginLatticeQuery for a search without tables of its own.
+template <class Nodes>
+bool beginLatticeQuery(const Grid& grid, LatticeTables& tables, Nodes& nodes, const Vertex& start,
+                       const Vertex& goal, const char* searchName, SearchResult& result) {
+  return beginLatticeQuery(grid, tables, nodes, start, goal, searchName, result, [] {});
 }
 
 /// Runs A* on the nodes the expansion policy generates: pops the best open node, closes it
@@ -163,7 +180,7 @@ struct LatticeExpansion {
     const uint8_t m = tables.mask[v];
     const bool pinch = isPinchMask(m);
     const int wedge = tables.wedgeOf(node);
-    const uint8_t moves = tables.moves[v];
+    const uint8_t moves = tables.moves(v);
     for (int d = 0; d < 8; ++d) {
       if (!(moves & (1U << d))) continue;
       if (pinch) {

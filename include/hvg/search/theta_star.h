@@ -9,6 +9,7 @@
 #include "hvg/domain/grid.h"
 #include "hvg/geometry/point.h"
 #include "hvg/search/grid_search.h"
+#include "hvg/search/in_use.h"
 #include "hvg/search/lattice.h"
 #include "hvg/search/node_memory.h"
 #include "hvg/search/open_list.h"
@@ -20,11 +21,17 @@ namespace hvg {
 /// list, and the integer lattice line of sight. Edits to the grid are noticed at the next query.
 class AnyAngleLatticeSearch : public GridSearch {
  public:
+  /// The largest grid they take: 2^31 lattice vertices, (W + 1)(H + 1) (32-bit state ids, a
+  /// pinch vertex being two; docs/limits.md).
+  static constexpr int kMaxVerticesLog2 = 31;
+
   using GridSearch::search;
   SearchResult search(const Vertex& start, const Vertex& goal, const StopCondition& stop) override;
 
  protected:
   /// lazy: Lazy Theta* (line of sight checked when a state is expanded, not when generated).
+  /// Throws hvg::Error naming the search if the grid has more than 2^kMaxVerticesLog2 lattice
+  /// vertices. The tables are built at the first query.
   AnyAngleLatticeSearch(const Grid& grid, bool lazy);
 
  private:
@@ -48,6 +55,7 @@ class AnyAngleLatticeSearch : public GridSearch {
   uint32_t start_ = 0;
   search_detail::StampedNodes<State> states_;
   search_detail::IndexedOpenList<search_detail::RealEntry> open_;
+  search_detail::InUseFlag inUse_;
 };
 
 /// Theta*: when a state is generated, its parent is its expanding state's parent if that sees
