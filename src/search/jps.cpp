@@ -60,6 +60,60 @@ int scanDown(const Grid::LineView& a, const Grid::LineView& b, int from) {
   }
 }
 
+// v(k) = g(k) | (p(k) & v(k + 1)) for the 64 bits of a word, with v(64) = carry: a
+// parallel prefix (Kogge-Stone) over the word; positions past the word propagate the carry.
+uint64_t fillDown(uint64_t g, uint64_t p, bool carry) {
+  for (int s = 1; s < 64; s *= 2) {
+    g |= p & (g >> s);
+    p &= (p >> s) | (~uint64_t{0} << (64 - s));
+  }
+  return g | (carry ? p : 0);
+}
+
+// v(k) = g(k) | (p(k) & v(k - 1)), with v(-1) = carry.
+uint64_t fillUp(uint64_t g, uint64_t p, bool carry) {
+  for (int s = 1; s < 64; s *= 2) {
+    g |= p & (g << s);
+    p &= (p << s) | ((uint64_t{1} << s) - 1);
+  }
+  return g | (carry ? p : 0);
+}
+
+// The rays of one lattice line between the lines of cells a and b (as scanUp / scanDown see
+// them) with vertices 0 .. n: up[k] (moving up) and down[k] (moving down) for vertex k. Moving
+// up, vertex x's ray hits a jump point iff its move is allowed (cells x of a and b not both
+// blocked) and its first stop k > x is a forced vertex that is no pinch; v(x), "the first stop
+// above x is a jump point", is g(x) = [x + 1 is a jump point] if x + 1 stops the ray, else
+// v(x + 1). Moving down mirrors it.
+void lineRays(const Grid::LineView& a, const Grid::LineView& b, int n, uint64_t* up,
+              uint64_t* down) {
+  const int words = n / 64 + 1;
+  bool carry = false;
+  for (int w = words - 1; w >= 0; --w) {
+    const int base = w * 64;  // bit k: vertex base + k, ahead of it vertex base + k + 1
+    const uint64_t a0 = a.word(base), a1 = a.word(base + 1);  // cells x, x + 1
+    const uint64_t b0 = b.word(base), b1 = b.word(base + 1);
+    const uint64_t forced = (a0 & ~a1) | (b0 & ~b1);
+    const uint64_t stops = forced | (a1 & b1);
+    const uint64_t pinch = (a0 & b1 & ~a1 & ~b0) | (a1 & b0 & ~a0 & ~b1);
+    const uint64_t v = fillDown(forced & ~pinch, ~stops, carry);
+    carry = (v & 1U) != 0;
+    up[w] = v & ~(a0 & b0);
+  }
+  carry = false;
+  for (int w = 0; w < words; ++w) {
+    const int base = w * 64;  // bit k: vertex base + k, ahead of it vertex base + k - 1
+    const uint64_t a1 = a.word(base - 1), a2 = a.word(base - 2);  // cells x - 1, x - 2
+    const uint64_t b1 = b.word(base - 1), b2 = b.word(base - 2);
+    const uint64_t forced = (a1 & ~a2) | (b1 & ~b2);
+    const uint64_t stops = forced | (a2 & b2);
+    const uint64_t pinch = (a2 & b1 & ~a1 & ~b2) | (a1 & b2 & ~a2 & ~b1);
+    const uint64_t v = fillUp(forced & ~pinch, ~stops, carry);
+    carry = (v >> 63) != 0;
+    down[w] = v & ~(a1 & b1);
+  }
+}
+
 inline int sign(int v) { return (v > 0) - (v < 0); }
 
 int directionOf(int dx, int dy) {
@@ -76,8 +130,9 @@ constexpr uint8_t kStartWedge1 = kStartTag + 2;
 // the pruned set of moves; docs/search.md derives the rules for the corner lattice.
 class JpsExpansion {
  public:
-  JpsExpansion(const Grid& grid, const LatticeTables& tables, const Vertex& goal)
-      : grid_(grid), tables_(tables), goal_(goal) {}
+  JpsExpansion(const Grid& grid, const LatticeTables& tables, const JumpRays& rays,
+               const Vertex& goal)
+      : grid_(grid), tables_(tables), rays_(rays), goal_(goal) {}
 
   template <class Relax>
   void start(uint32_t s, Relax& relax) {
@@ -110,7 +165,8 @@ class JpsExpansion {
     dirs &= tables_.moves(v);
     for (int d = 0; d < 8; ++d) {
       if (!((dirs >> d) & 1U)) continue;
-      if (dir < kStartAll && !turnAllowed(m, dir, d)) continue;
+      if (dir < kStartAll && isPinchMask(m) && !turnAllowed(m, dir, d)) continue;
+      if (!isDiagonal(d) && !straightFinds(x, y, d, 0xFF)) continue;
       const Jump j = isDiagonal(d) ? jumpDiagonal(x, y, d) : jumpStraight(x, y, d);
       if (!j.found) continue;
       relax(tables_.index(j.x, j.y), g.gs + (isDiagonal(d) ? 0 : j.steps),
@@ -168,6 +224,14 @@ class JpsExpansion {
     return j;
   }
 
+  // Whether the straight jump from (x, y) in dir (moves mv) finds a jump point or the goal: the
+  // ray's bit, unless the goal is on the line (then the jump itself).
+  bool straightFinds(int x, int y, int dir, uint8_t mv) const {
+    const bool goalOnLine = dir == kE || dir == kW ? goal_.y == y : goal_.x == x;
+    if (!goalOnLine) return rays_.hits(dir, x, y);
+    return ((mv >> dir) & 1U) && jumpStraight(x, y, dir).found;
+  }
+
   Jump jumpDiagonal(int x, int y, int dir) const {
     // The move from (x, y) in dir is allowed (checked by the caller).
     const int dx = kDirX[dir];
@@ -184,9 +248,7 @@ class JpsExpansion {
       // A diagonal entering a pinch can leave it only backwards: a dead end.
       if (isPinchMask(m)) return j;
       const uint8_t mv = tables_.moves(v);
-      if (((mv >> horizontal) & 1U) && jumpStraight(x, y, horizontal).found)
-        return Jump{true, x, y, steps};
-      if (((mv >> vertical) & 1U) && jumpStraight(x, y, vertical).found)
+      if (straightFinds(x, y, horizontal, mv) || straightFinds(x, y, vertical, mv))
         return Jump{true, x, y, steps};
       if (!((mv >> dir) & 1U)) return j;
     }
@@ -194,10 +256,30 @@ class JpsExpansion {
 
   const Grid& grid_;
   const LatticeTables& tables_;
+  const JumpRays& rays_;
   Vertex goal_;
 };
 
 }  // namespace
+
+void JumpRays::build(const Grid& grid) {
+  const int w = grid.width();
+  const int h = grid.height();
+  rowWords = static_cast<size_t>(w) / 64 + 1;
+  columnWords = static_cast<size_t>(h) / 64 + 1;
+  for (int d = 0; d < 4; ++d)
+    rays[d].assign(d % 2 == 0 ? static_cast<size_t>(h + 1) * rowWords
+                              : static_cast<size_t>(w + 1) * columnWords,
+                   0);
+  for (int y = 0; y <= h; ++y) {
+    const size_t at = static_cast<size_t>(y) * rowWords;
+    lineRays(grid.row(y), grid.row(y - 1), w, &rays[0][at], &rays[2][at]);
+  }
+  for (int x = 0; x <= w; ++x) {
+    const size_t at = static_cast<size_t>(x) * columnWords;
+    lineRays(grid.column(x - 1), grid.column(x), h, &rays[1][at], &rays[3][at]);
+  }
+}
 
 JumpPointSearch::JumpPointSearch(const Grid& grid) : grid_(grid) {
   checkVertexLimit(grid, "jps", kMaxVerticesLog2);
@@ -207,8 +289,10 @@ SearchResult JumpPointSearch::search(const Vertex& start, const Vertex& goal,
                                      const StopCondition& stop) {
   const InUseGuard busy(inUse_, name());
   SearchResult result;
-  if (beginLatticeQuery(grid_, tables_, nodes_, start, goal, name(), result)) return result;
-  JpsExpansion expansion(grid_, tables_, goal);
+  if (beginLatticeQuery(grid_, tables_, nodes_, start, goal, name(), result,
+                        [&] { rays_.build(grid_); }))
+    return result;
+  JpsExpansion expansion(grid_, tables_, rays_, goal);
   const uint32_t goalNode =
       runOctileSearch(expansion, tables_, nodes_, open_, start, goal, result, stop);
   if (goalNode == kUnreachable) return result;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -230,6 +231,79 @@ TEST(Jps, ReusedSearchIsDeterministic) {
     EXPECT_EQ(a.path, b.path);
     EXPECT_EQ(a.expanded, b.expanded);
   }
+}
+
+// The straight jump from v in d, walked move by move from the rules of docs/search.md: it stops
+// where the next move is not allowed or where a forced neighbour appears (a side turns from
+// blocked behind to free ahead); it hits a jump point iff it moved and stopped at a forced vertex
+// that is no pinch.
+bool rayHitsByWalking(const Grid& g, Vertex v, int d) {
+  if (!canMove(g, v, d)) return false;
+  const auto blockedAt = [&](const Vertex& u, int cellDir) {
+    return g.blocked(u.x + (kDirX[cellDir] > 0 ? 0 : -1), u.y + (kDirY[cellDir] > 0 ? 0 : -1));
+  };
+  while (true) {
+    v = {v.x + kDirX[d], v.y + kDirY[d]};
+    // The diagonal cells behind-left, ahead-left, behind-right, ahead-right of the ray at v.
+    const bool forced = (blockedAt(v, (d + 3) & 7) && !blockedAt(v, (d + 1) & 7)) ||
+                        (blockedAt(v, (d + 5) & 7) && !blockedAt(v, (d + 7) & 7));
+    if (forced) return !g.isPinch(v.x, v.y);
+    if (!canMove(g, v, d)) return false;
+  }
+}
+
+void expectRaysAsWalked(const Grid& g, const std::string& when) {
+  search_detail::JumpRays rays;
+  rays.build(g);
+  for (int y = 0; y <= g.height(); ++y)
+    for (int x = 0; x <= g.width(); ++x)
+      for (int d = 0; d < 8; d += 2)
+        ASSERT_EQ(rays.hits(d, x, y), rayHitsByWalking(g, {x, y}, d))
+            << when << ": vertex " << x << "," << y << " direction " << d;
+}
+
+// JPS's ray table against the walk, on maps whose lines cross 64-bit words, before and after
+// edits (the table is per grid revision: JPS rebuilds it with its lattice tables).
+TEST(JumpRays, EveryBitIsTheWalkedRay) {
+  for (uint64_t seed = 0; seed < 12; ++seed) {
+    Grid g = test::randomGrid(60 + 13 * static_cast<int>(seed), 140 - 9 * static_cast<int>(seed),
+                              0.05 + 0.05 * static_cast<double>(seed), seed);
+    expectRaysAsWalked(g, "seed " + std::to_string(seed));
+    std::mt19937_64 rng(seed);
+    for (int e = 0; e < 30; ++e)
+      g.setBlocked(static_cast<int>(rng() % static_cast<uint64_t>(g.width())),
+                   static_cast<int>(rng() % static_cast<uint64_t>(g.height())), rng() % 2 == 0);
+    expectRaysAsWalked(g, "seed " + std::to_string(seed) + " edited");
+  }
+}
+
+// A search object whose grid is edited between queries answers from the edited map: each
+// query equals a fresh search's, and the table is rebuilt (tableMicros) only after an edit.
+TEST(Jps, EditsBetweenQueriesAreSeen) {
+  Grid g = test::randomGrid(150, 90, 0.2, 21);
+  JumpPointSearch reused(g);
+  std::mt19937_64 rng(8);
+  int rebuilt = 0;
+  for (int q = 0; q < 300; ++q) {
+    if (q % 3 == 0) {
+      const int x0 = static_cast<int>(rng() % 130);
+      const int y0 = static_cast<int>(rng() % 80);
+      g.setBlockedRect(x0, y0, x0 + static_cast<int>(rng() % 20), y0 + static_cast<int>(rng() % 10),
+                       rng() % 2 == 0);
+    }
+    const Vertex s = test::randomVertexTouchingFree(g, rng);
+    const Vertex t = test::randomVertexTouchingFree(g, rng);
+    const uint64_t before = g.revision();
+    const SearchResult a = reused.search(s, t);
+    const SearchResult b = JumpPointSearch(g).search(s, t);
+    ASSERT_EQ(a.found, b.found) << "query " << q;
+    EXPECT_EQ(a.path, b.path) << "query " << q;
+    EXPECT_EQ(a.expanded, b.expanded) << "query " << q;
+    if (s != t) rebuilt += a.tableMicros > 0.0;
+    ASSERT_EQ(g.revision(), before);
+  }
+  EXPECT_GT(rebuilt, 0);
+  EXPECT_LE(rebuilt, 101);
 }
 
 }  // namespace
