@@ -35,17 +35,30 @@ int64_t floorDiv(int64_t a, int64_t b) {  // b > 0
 }
 int64_t ceilDiv(int64_t a, int64_t b) { return -floorDiv(-a, b); }
 
-// Free-cell runs of one row of cells, read through the grid's word view.
+// Free-cell runs of one row of cells, read through the grid's word view 64 cells at a time
+// (cells outside the map read blocked, so every scan ends).
 struct Rows {
   const Grid& grid;
   bool rowOutside(int cy) const { return cy < 0 || cy >= grid.height(); }
   // Smallest x' >= x with cell (x', cy) blocked (x <= W).
-  int nextBlocked(int cy, int x) const { return grid.firstBlockedInRow(cy, x, grid.width()); }
+  int nextBlocked(int cy, int x) const {
+    const Grid::LineView row = grid.row(cy);
+    for (int base = x;; base += 64)
+      if (const uint64_t w = row.word(base)) return base + __builtin_ctzll(w);
+  }
   // Largest x' <= x with cell (x', cy) blocked (x >= -1; cell -1 is outside, so blocked).
-  int prevBlocked(int cy, int x) const { return grid.lastBlockedInRow(cy, -1, x); }
+  int prevBlocked(int cy, int x) const {
+    const Grid::LineView row = grid.row(cy);
+    for (int top = x;; top -= 64)  // cells top - 63 .. top, cell top in bit 63
+      if (const uint64_t w = row.word(top - 63)) return top - __builtin_clzll(w);
+  }
   // Smallest x' >= x with cell (x', cy) free, or W if none below W.
   int nextFree(int cy, int x) const {
-    return grid.firstFreeInRow(cy, std::max(x, 0), grid.width() - 1);
+    const Grid::LineView row = grid.row(cy);
+    for (int base = std::max(x, 0); base < grid.width(); base += 64)
+      if (const uint64_t w = ~row.word(base))
+        return std::min(base + __builtin_ctzll(w), grid.width());
+    return grid.width();
   }
 };
 
@@ -58,7 +71,7 @@ Anya::Anya(const Grid& grid) : grid_(grid) {
 double Anya::heuristic(const Node& n) const {
   const double rx = n.root.x, ry = n.root.y, gx = goal_.x, gy = goal_.y, y = n.row;
   if (n.dir == 0) {
-    const double px = std::clamp(rx, static_cast<double>(n.xlo), static_cast<double>(n.xhi));
+    const double px = std::clamp(rx, static_cast<double>(n.lo.n), static_cast<double>(n.hi.n));
     return std::abs(px - rx) + std::hypot(gx - px, gy - y);
   }
   const double dist = std::abs(y - ry);
@@ -72,7 +85,7 @@ double Anya::heuristic(const Node& n) const {
 }
 
 void Anya::pushNode(const Node& n, double h) {
-  nodes_.push_back(n);
+  nodes_.push(n);
   const uint32_t i = static_cast<uint32_t>(nodes_.size() - 1);
   open_.push({n.g + h, n.g, i});
   ++generated_;
@@ -84,9 +97,8 @@ bool Anya::acceptRoot(const Vertex& c, double g) {
   // the non-taut continuations of one arrival are strictly beaten elsewhere (docs/baselines.md).
   const size_t i =
       static_cast<size_t>(c.y) * static_cast<size_t>(grid_.width() + 1) + static_cast<size_t>(c.x);
-  if (!roots_.isSeen(static_cast<uint32_t>(i)) || g < roots_[static_cast<uint32_t>(i)] - kEps) {
-    roots_.setOpen(static_cast<uint32_t>(i), 0);
-    roots_[static_cast<uint32_t>(i)] = g;
+  if (!roots_.isSet(i) || g < roots_.get(i) - kEps) {
+    roots_.set(i, g);
     return true;
   }
   return false;
@@ -129,8 +141,8 @@ void Anya::addFlat(const Vertex& root, double g, int32_t parent, int32_t xlo, in
   n.parent = parent;
   n.row = root.y;
   n.dir = 0;
-  n.xlo = xlo;
-  n.xhi = xhi;
+  n.lo = Slope{xlo, 1};
+  n.hi = Slope{xhi, 1};
   pushNode(n, heuristic(n));
   if (root.y == goal_.y && goal_.x >= xlo && goal_.x <= xhi) {
     Node gn = n;
@@ -178,8 +190,8 @@ void Anya::turnFromFlatCorner(uint32_t m, const Vertex& root, double rootG, cons
 
 void Anya::expandFlat(uint32_t m) {
   const Node n = nodes_[m];
-  const int step = n.xlo >= n.root.x ? 1 : -1;
-  for (int x = n.xlo; x <= n.xhi; ++x) {
+  const int step = n.lo.n >= n.root.x ? 1 : -1;
+  for (int x = n.lo.n; x <= n.hi.n; ++x) {
     if (x == n.root.x || !grid_.isConvexCorner(x, n.row)) continue;
     turnFromFlatCorner(m, n.root, n.g, {x, n.row}, step);
   }
@@ -196,6 +208,7 @@ void Anya::expandCone(uint32_t m) {
   const int before = d > 0 ? y - 1 : y;
   const int next = y + d;
   const int32_t self = static_cast<int32_t>(m);
+  const Slope nlo = n.lo, nhi = n.hi;
 
   // x of a slope on row y, when it is an integer.
   auto latticeX = [&](const Slope& s, int64_t& x) {
@@ -227,22 +240,22 @@ void Anya::expandCone(uint32_t m) {
       addFlat(c, g, self, k, flatEnd(c, 1));
     }
   };
-  if (n.loClosed) turnAtEndpoint(n.lo);
-  if (n.hiClosed && (cmp(n.lo, n.hi) != 0 || !n.loClosed)) turnAtEndpoint(n.hi);
+  if (n.loClosed) turnAtEndpoint(nlo);
+  if (n.hiClosed && (cmp(nlo, nhi) != 0 || !n.loClosed)) turnAtEndpoint(nhi);
 
   // Observable successors (same root, one strip further) and turns at convex corners whose
   // blocked cell is in that strip.
-  const int64_t xlo = floorDiv(r.x * n.lo.d + n.lo.n * dist, n.lo.d);
-  const int64_t xloNext = floorDiv(r.x * n.lo.d + n.lo.n * (dist + 1), n.lo.d);
-  const int64_t xhi = ceilDiv(r.x * n.hi.d + n.hi.n * dist, n.hi.d);
-  const int64_t xhiNext = ceilDiv(r.x * n.hi.d + n.hi.n * (dist + 1), n.hi.d);
+  const int64_t xlo = floorDiv(r.x * nlo.d + nlo.n * dist, nlo.d);
+  const int64_t xloNext = floorDiv(r.x * nlo.d + nlo.n * (dist + 1), nlo.d);
+  const int64_t xhi = ceilDiv(r.x * nhi.d + nhi.n * dist, nhi.d);
+  const int64_t xhiNext = ceilDiv(r.x * nhi.d + nhi.n * (dist + 1), nhi.d);
   const int cmin = static_cast<int>(std::max<int64_t>(-1, std::min(xlo, xloNext) - 1));
   const int cmax = static_cast<int>(std::min<int64_t>(grid_.width(), std::max(xhi, xhiNext)));
   if (rows.rowOutside(beyond)) return;
 
   auto inInterval = [&](const Slope& s) {
-    const int a = cmp(n.lo, s);
-    const int b = cmp(s, n.hi);
+    const int a = cmp(nlo, s);
+    const int b = cmp(s, nhi);
     return (a < 0 || (a == 0 && n.loClosed)) && (b < 0 || (b == 0 && n.hiClosed));
   };
   // Open the endpoint if it is a pinch on row y (a ray cannot pass through one).
@@ -264,7 +277,7 @@ void Anya::expandCone(uint32_t m) {
     const int64_t b = static_cast<int64_t>(k2) + 1 - r.x;
     const Slope runLo = a >= 0 ? Slope{a, dist} : Slope{a, dist + 1};
     const Slope runHi = b >= 0 ? Slope{b, dist + 1} : Slope{b, dist};
-    Slope lo = n.lo, hi = n.hi;
+    Slope lo = nlo, hi = nhi;
     bool loC = n.loClosed, hiC = n.hiClosed;
     const int cl = cmp(runLo, lo);
     if (cl > 0) {
@@ -361,8 +374,7 @@ SearchResult Anya::search(const Vertex& start, const Vertex& goal, const StopCon
       break;
     }
     const size_t ri = static_cast<size_t>(n.root.y) * w + static_cast<size_t>(n.root.x);
-    if (n.g > roots_[static_cast<uint32_t>(ri)] + kEps)
-      continue;  // the root was reached shorter since
+    if (n.g > roots_.get(ri) + kEps) continue;  // the root was reached shorter since
     ++result.expanded;
     if (n.dir == 0)
       expandFlat(e.node);

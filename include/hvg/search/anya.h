@@ -17,8 +17,9 @@
 
 namespace hvg {
 
-/// ANYA. Returns a Euclidean-shortest valid path (its turning points, start to goal). Memory per
-/// lattice vertex is sized once per grid and reused across queries.
+/// ANYA. Returns a Euclidean-shortest valid path (its turning points, start to goal). Its memory
+/// (12 bytes a lattice vertex, touched only where a query reaches, and 48 bytes a generated
+/// node) is allocated at the first query and reused across queries.
 class Anya : public GridSearch {
  public:
   /// The largest grid it takes: 2^31 lattice vertices, (W + 1)(H + 1) (32-bit vertex indices;
@@ -41,6 +42,17 @@ class Anya : public GridSearch {
   };
 
  private:
+  // A slope as stored in a node: numerator and denominator are bounded by the map's sides
+  // (2^20), so 32 bits each; arithmetic converts it to Slope.
+  struct PackedSlope {
+    int32_t n = 0;
+    int32_t d = 1;
+    PackedSlope() = default;
+    PackedSlope(const Slope& s)  // NOLINT(google-explicit-constructor): a narrower copy
+        : n(static_cast<int32_t>(s.n)), d(static_cast<int32_t>(s.d)) {}
+    operator Slope() const { return {n, d}; }  // NOLINT(google-explicit-constructor)
+  };
+  // 48 bytes.
   struct Node {
     Vertex root;
     double g = 0.0;       // length from the start to root
@@ -50,9 +62,7 @@ class Anya : public GridSearch {
     bool goal = false;  // the goal node (interval holds the goal)
     bool loClosed = true;
     bool hiClosed = true;
-    Slope lo, hi;     // cone: x = root.x + slope * |row - root.y|
-    int32_t xlo = 0;  // flat: [xlo, xhi]
-    int32_t xhi = 0;
+    PackedSlope lo, hi;  // cone: x = root.x + slope * |row - root.y|; flat: [lo.n, hi.n]
   };
 
   void expandCone(uint32_t m);
@@ -69,10 +79,11 @@ class Anya : public GridSearch {
 
   const Grid& grid_;
   Vertex goal_;
-  std::vector<Node> nodes_;
+  search_detail::BlockPool<Node> nodes_;
   search_detail::OpenList<search_detail::RealEntry> open_;
-  // Root history: the best g per lattice vertex in this query (seen = reached as a root).
-  search_detail::StampedNodes<double> roots_;
+  // Root history: the best g per lattice vertex in this query (set = reached as a root), sized
+  // at the first query.
+  search_detail::StampedDoubles roots_;
   size_t generated_ = 0;
   search_detail::InUseFlag inUse_;
 };

@@ -1,5 +1,5 @@
 // The open lists of every search, one ordering rule for all entry types: smaller f first, then
-// larger g, then the smaller node index. OpenList is a 4-ary min-heap with lazy deletion (an
+// larger g, then the smaller node index. OpenList is a binary min-heap with lazy deletion (an
 // improved node is pushed again; its stale entries are skipped by the caller when popped);
 // IndexedOpenList keeps one entry per node and moves an improved node up (decrease-key), which
 // A*, weighted A* and JPS use (docs/search.md, "The open list").
@@ -190,66 +190,35 @@ class IndexedOpenList {
   std::vector<Entry> heap_;
 };
 
-/// Positions for an IndexedOpenList used without decrease-key: every position goes to one
-/// scratch slot.
-struct UntrackedPositions {
-  struct Slot {
-    uint32_t heap;
-  };
-  Slot scratch;
-  Slot& operator[](uint32_t) { return scratch; }
-};
-
-/// A 4-ary min-heap of entries in Entry::before order (several entries per node allowed).
-template <class Entry>
-class EntryHeap {
- public:
-  const Entry& top() const { return heap_.top(); }
-  bool empty() const { return heap_.empty(); }
-  size_t size() const { return heap_.size(); }
-  void clear() { heap_.clear(); }
-  void push(const Entry& e) { heap_.push(e, positions_); }
-  /// Removes and returns the first entry (the heap must not be empty).
-  Entry pop() { return heap_.pop(positions_); }
-
- private:
-  IndexedOpenList<Entry> heap_;
-  UntrackedPositions positions_;
-};
-
-/// The open list: Entry::before order, with entries whose f equals the f last popped (the
-/// common case in A* on a lattice: moving towards the goal keeps f) kept in a second, small
-/// heap. pop() takes the better of the two tops, so the order is exactly one heap's.
+/// The open list with lazy deletion (ANYA's: an improved node is pushed again and its stale
+/// entries are skipped by the caller): a binary min-heap of entries in Entry::before order, several
+/// entries per node allowed. Pops take the hole at the root down to a leaf by the better child
+/// and move the last entry up from there (std::pop_heap), about log2 n comparisons a level
+/// fewer than sifting the last entry down; with Euclidean keys, ties of f are rare, so one heap
+/// serves them.
 template <class Entry>
 class OpenList {
  public:
-  bool empty() const { return level_.empty() && rest_.empty(); }
-  size_t size() const { return level_.size() + rest_.size(); }
-  void clear() {
-    level_.clear();
-    rest_.clear();
-    havePopped_ = false;
-  }
+  bool empty() const { return heap_.empty(); }
+  size_t size() const { return heap_.size(); }
+  void clear() { heap_.clear(); }
   void push(const Entry& e) {
-    if (havePopped_ && Entry::sameF(e, last_))
-      level_.push(e);
-    else
-      rest_.push(e);
+    heap_.push_back(e);
+    std::push_heap(heap_.begin(), heap_.end(), Later{});
   }
   /// Removes and returns the first entry (the list must not be empty).
   Entry pop() {
-    const bool fromLevel =
-        !level_.empty() && (rest_.empty() || !Entry::before(rest_.top(), level_.top()));
-    last_ = fromLevel ? level_.pop() : rest_.pop();
-    havePopped_ = true;
-    return last_;
+    std::pop_heap(heap_.begin(), heap_.end(), Later{});
+    const Entry top = heap_.back();
+    heap_.pop_back();
+    return top;
   }
 
  private:
-  EntryHeap<Entry> level_;  // f == f of last_
-  EntryHeap<Entry> rest_;
-  Entry last_{};
-  bool havePopped_ = false;
+  struct Later {
+    bool operator()(const Entry& a, const Entry& b) const { return Entry::before(b, a); }
+  };
+  std::vector<Entry> heap_;
 };
 
 }  // namespace hvg::search_detail
