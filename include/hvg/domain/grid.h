@@ -62,9 +62,12 @@ class Grid {
 
   /// Which of the four cells around lattice vertex (x, y) are blocked (VertexCell bits).
   uint8_t vertexMask(int x, int y) const {
-    return static_cast<uint8_t>((blocked(x - 1, y - 1) ? kCellSW : 0) |
-                                (blocked(x, y - 1) ? kCellSE : 0) |
-                                (blocked(x - 1, y) ? kCellNW : 0) | (blocked(x, y) ? kCellNE : 0));
+    if (x < 0 || y < 0 || x > width_ || y > height_)
+      return static_cast<uint8_t>(
+          (blocked(x - 1, y - 1) ? kCellSW : 0) | (blocked(x, y - 1) ? kCellSE : 0) |
+          (blocked(x - 1, y) ? kCellNW : 0) | (blocked(x, y) ? kCellNE : 0));
+    // Inside the lattice, cells x - 1 and x are bits x and x + 1 of the bordered rows y - 1, y.
+    return static_cast<uint8_t>(cellPair(rowBits(y - 1), x) | cellPair(rowBits(y), x) << 2);
   }
   /// A lattice vertex with exactly one blocked cell among its four.
   bool isConvexCorner(int x, int y) const { return isConvexCornerMask(vertexMask(x, y)); }
@@ -142,6 +145,13 @@ class Grid {
     return wordAtEdge(bits, words, i);
   }
   static uint64_t wordAtEdge(const uint64_t* bits, size_t words, int64_t i);
+  // Bits i and i + 1 of a bit row (both inside it).
+  static unsigned cellPair(const uint64_t* bits, int i) {
+    const size_t w = static_cast<size_t>(i) >> 6;
+    const unsigned s = static_cast<unsigned>(i) & 63U;
+    if (s < 63) return static_cast<unsigned>(bits[w] >> s) & 3U;
+    return static_cast<unsigned>(bits[w] >> 63) | static_cast<unsigned>(bits[w + 1] & 1U) << 1;
+  }
   template <class WordOf>
   static int lastSet(WordOf word, int lo, int hi);
   template <class WordOf>
