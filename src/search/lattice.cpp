@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <utility>
 
@@ -58,6 +59,34 @@ bool LatticeTables::refresh(const Grid& grid) {
   return true;
 }
 
+namespace {
+
+// kSpread[b]: byte i is bit i of b (eight vertices' bits of one cell spread to their bytes).
+struct SpreadTable {
+  uint64_t bytes[256];
+  constexpr SpreadTable() : bytes() {
+    for (int b = 0; b < 256; ++b)
+      for (int i = 0; i < 8; ++i)
+        if ((b >> i) & 1) bytes[b] |= uint64_t{1} << (8 * i);
+  }
+};
+constexpr SpreadTable kSpread{};
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "masks are stored eight at a time");
+
+// The masks of n <= 63 vertices from the words below and above them (see build).
+void writeMasks(uint64_t below, uint64_t above, int n, uint8_t* out) {
+  int k = 0;
+  for (; k + 8 <= n; k += 8) {
+    const uint64_t m =
+        kSpread.bytes[(below >> k) & 0xFF] | kSpread.bytes[(below >> (k + 1)) & 0xFF] << 1 |
+        kSpread.bytes[(above >> k) & 0xFF] << 2 | kSpread.bytes[(above >> (k + 1)) & 0xFF] << 3;
+    std::memcpy(out + k, &m, sizeof m);
+  }
+  for (; k < n; ++k) out[k] = static_cast<uint8_t>(((below >> k) & 3U) | ((above >> k) & 3U) << 2);
+}
+
+}  // namespace
+
 void LatticeTables::build(const Grid& grid) {
   // Node ids (at most two per vertex) are 32 bits; the searches check their own, smaller limits
   // (checkVertexLimit) when they are made.
@@ -80,9 +109,7 @@ void LatticeTables::build(const Grid& grid) {
       const uint64_t below = rowBelow.word(x0 - 1);
       const uint64_t above = rowAbove.word(x0 - 1);
       const int n = std::min(63, width + 1 - x0);
-      uint8_t* out = &mask[index(x0, y)];
-      for (int k = 0; k < n; ++k)
-        out[k] = static_cast<uint8_t>(((below >> k) & 3U) | ((above >> k) & 3U) << 2);
+      writeMasks(below, above, n, &mask[index(x0, y)]);
       const uint64_t sw = below, se = below >> 1, nw = above, ne = above >> 1;
       uint64_t pinches = ((sw & ne & ~se & ~nw) | (se & nw & ~sw & ~ne)) &
                          (n == 63 ? ~uint64_t{0} >> 1 : (uint64_t{1} << n) - 1);
