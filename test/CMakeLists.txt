@@ -58,7 +58,7 @@ foreach(t bundled_data_test image_test movingai_test reader_fuzz_test reader_lim
   hvg_add_test(${t} LABEL io SOURCES io/${t}.cpp)
 endforeach()
 foreach(t anya_test astar_test baselines_shared_maps_test jps_test lattice_test map_edit_test
-          search_shared_maps_test theta_star_test)
+          search_limits_test search_shared_maps_test theta_star_test)
   hvg_add_test(${t} LABEL search SOURCES search/${t}.cpp)
 endforeach()
 foreach(t greedy_test hvg_crossings_test hvg_test post_processor_test string_pull_test
@@ -71,7 +71,7 @@ foreach(t options_test stop_search_test stop_test)
 endforeach()
 hvg_add_test(thread_pool_limits_test LABEL util resource SOURCES util/thread_pool_limits_test.cpp)
 hvg_add_test(plan_many_test LABEL batch SOURCES batch/plan_many_test.cpp)
-foreach(t pool_lifetime_test shared_engine_test shared_grid_test)
+foreach(t pool_lifetime_test shared_engine_test shared_grid_test shared_search_test)
   hvg_add_test(${t} LABEL concurrency SOURCES concurrency/${t}.cpp)
 endforeach()
 hvg_add_test(fuzzer_regressions_test LABEL fuzz SOURCES fuzz/fuzzer_regressions_test.cpp)
