@@ -5,7 +5,6 @@
 // it: one thread), so a loaded machine, which delays the return in wall time, cannot fail them;
 // a wall-clock bound far above them catches a call that waits instead of working.
 #include <gtest/gtest.h>
-#include <time.h>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -13,7 +12,6 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
-#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +25,7 @@
 #include "hvg_ompl/GridMap.h"
 #include "hvg_ompl/GridSetup.h"
 #include "hvg_ompl/HVGPathSimplifier.h"
+#include "support/clocks.h"
 #include "support/ompl_query.h"
 #include "support/test_support.h"
 
@@ -35,29 +34,9 @@ namespace og = ompl::geometric;
 
 namespace {
 
+using hvg::test::Clocks;
+using hvg::test::kHangMs;
 using hvg::test::setStartGoal;
-
-// CPU time of this thread and wall time, in milliseconds, from construction.
-class Clocks {
- public:
-  Clocks() : cpu0_(cpu()), wall0_(std::chrono::steady_clock::now()) {}
-  double cpuMs() const { return cpu() - cpu0_; }
-  double wallMs() const {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0_)
-        .count();
-  }
-
- private:
-  static double cpu() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
-  }
-  double cpu0_;
-  std::chrono::steady_clock::time_point wall0_;
-};
-
-constexpr double kHangMs = 5000.0;  // far above any bound: a call that waits instead of working
 
 // A condition that fires on its n-th evaluation (n = 1: the first), counting them in *calls.
 ob::PlannerTerminationCondition firesOnCall(int n, const std::shared_ptr<int>& calls) {

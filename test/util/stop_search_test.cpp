@@ -14,6 +14,7 @@
 #include "hvg/post/hvg_plus.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/stop.h"
+#include "support/clocks.h"
 #include "support/test_support.h"
 
 namespace hvg {
@@ -130,6 +131,35 @@ TEST_F(StopEngine, HvgPlusStopsToo) {
   const HvgResult full = plus.run(grid, input, StopCondition{});
   EXPECT_FALSE(full.stats.stopped);
   EXPECT_TRUE(validatePath(grid, full.path).valid());
+}
+
+// A 6000 x 6000 map of 10 x 10 blocks every 20 cells, and a unit-step staircase from corner to
+// corner along the free lattice lines between them (12,001 vertices; the full run scans 24,000
+// long corridors). Stopped 5 ms in, the engine answers within 20 ms of CPU time, valid and never
+// longer than its input.
+TEST(StopEngineLarge, SixThousandSquaredStoppedAfterFiveMsAnswersWithinTwentyMs) {
+  constexpr int kSide = 6000, kPitch = 20;
+  Grid grid(kSide, kSide);
+  for (int y = 5; y < kSide; y += kPitch)
+    for (int x = 5; x < kSide; x += kPitch) grid.setBlockedRect(x, y, x + 9, y + 9, true);
+  Path input{{0, 0}};
+  for (int step = 0; step < kSide / kPitch; ++step)
+    for (const Point dir : {Point{1, 0}, Point{0, 1}})
+      for (int k = 0; k < kPitch; ++k)
+        input.push_back({input.back().x + dir.x, input.back().y + dir.y});
+  ASSERT_EQ(input.size(), 12001U);
+  ASSERT_TRUE(validatePath(grid, input).valid());
+  HvgEngine engine(oneThread());
+  const test::Clocks clocks;
+  const HvgResult r = engine.run(grid, input, StopCondition::after(0.005));
+  const double cpuMs = clocks.cpuMs(), wallMs = clocks.wallMs();
+  EXPECT_TRUE(r.stats.stopped);
+  EXPECT_LT(cpuMs, 20.0 * test::kSanitizerSlowdown);
+  EXPECT_LT(wallMs, test::kHangMs);
+  EXPECT_TRUE(validatePath(grid, r.path).valid());
+  EXPECT_TRUE(isNotLonger(r.path, input));
+  EXPECT_EQ(r.path.front(), input.front());
+  EXPECT_EQ(r.path.back(), input.back());
 }
 
 }  // namespace
