@@ -6,6 +6,7 @@ set(HVG_GEOMETRY_SOURCES
 set(HVG_DOMAIN_SOURCES
     domain/grid.cpp
     domain/inflate.cpp
+    domain/join.cpp
     domain/lattice_moves.cpp
     domain/line_of_sight.cpp
     domain/path_validator.cpp

@@ -44,7 +44,7 @@ endfunction()
 
 add_subdirectory(support)
 
-foreach(t grid_limits_test grid_test lattice_moves_test random_map_test)
+foreach(t grid_limits_test grid_test join_test lattice_moves_test random_map_test)
   hvg_add_test(${t} LABEL domain SOURCES domain/${t}.cpp)
 endforeach()
 # The exact clearance check of the robot-map tests (test/support/clearance.h) needs CGAL.

@@ -16,7 +16,7 @@
 #include <functional>
 #include <utility>
 
-#include "hvg/domain/line_of_sight.h"
+#include "hvg/domain/join.h"
 #include "hvg/domain/path_validator.h"
 #include "hvg/post/hvg_plus.h"
 #include "hvg/search/planners.h"
@@ -30,60 +30,6 @@ namespace ompl
     {
         namespace
         {
-            struct Candidate
-            {
-                hvg::Vertex vertex;
-                bool pinch;
-                double distance;
-            };
-
-            // The corners of the free cells whose closure holds p, each joined to p by a valid
-            // segment (it lies in a free cell): p itself if it is one, then non-pinch corners, nearest first.
-            std::vector<hvg::Vertex> latticeCandidates(const hvg::Grid &grid, const hvg::Point &p)
-            {
-                if (!grid.inFreeClosure(p))  // also rules out NaN and far-away points
-                    return {};
-                std::vector<int> xs{static_cast<int>(std::floor(p.x))};
-                std::vector<int> ys{static_cast<int>(std::floor(p.y))};
-                if (std::floor(p.x) == p.x)
-                    xs.push_back(xs.front() - 1);
-                if (std::floor(p.y) == p.y)
-                    ys.push_back(ys.front() - 1);
-                std::vector<Candidate> candidates;
-                for (int cy : ys)
-                    for (int cx : xs)
-                    {
-                        if (grid.blocked(cx, cy))
-                            continue;
-                        for (int dy = 0; dy <= 1; ++dy)
-                            for (int dx = 0; dx <= 1; ++dx)
-                            {
-                                const hvg::Vertex v{cx + dx, cy + dy};
-                                const bool seen = std::any_of(candidates.begin(), candidates.end(),
-                                                              [&v](const Candidate &c) { return c.vertex == v; });
-                                if (seen || !hvg::checkSegment(grid, p, hvg::toPoint(v)).valid())
-                                    continue;
-                                candidates.push_back({v, grid.isPinch(v.x, v.y), hvg::distance(p, hvg::toPoint(v))});
-                            }
-                    }
-                std::stable_sort(candidates.begin(), candidates.end(),
-                                 [](const Candidate &a, const Candidate &b)
-                                 {
-                                     if ((a.distance == 0.0) != (b.distance == 0.0))
-                                         return a.distance == 0.0;  // p on the lattice is its own vertex
-                                     if (a.pinch != b.pinch)
-                                         return !a.pinch;
-                                     if (a.distance != b.distance)
-                                         return a.distance < b.distance;
-                                     return a.vertex < b.vertex;
-                                 });
-                std::vector<hvg::Vertex> vertices;
-                vertices.reserve(candidates.size());
-                for (const Candidate &c : candidates)
-                    vertices.push_back(c.vertex);
-                return vertices;
-            }
-
             // start, the search's lattice path, goal (without repeating a lattice end).
             hvg::Path joinPath(const hvg::Point &start, const hvg::LatticePath &lattice, const hvg::Point &goal)
             {
@@ -336,8 +282,8 @@ namespace ompl
             };
             const hvg::Point s = map_->cellPoint(space, start);
             const hvg::Point g = map_->cellPoint(space, goal);
-            const std::vector<hvg::Vertex> startVertices = latticeCandidates(grid, s);
-            const std::vector<hvg::Vertex> goalVertices = latticeCandidates(grid, g);
+            const std::vector<hvg::Vertex> startVertices = hvg::joinCandidates(grid, s);
+            const std::vector<hvg::Vertex> goalVertices = hvg::joinCandidates(grid, g);
             if (startVertices.empty())
             {
                 OMPL_ERROR("%s: the start, at (%g, %g) in cell units (%s), touches no free cell of the grid",

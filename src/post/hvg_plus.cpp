@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "hvg/domain/line_of_sight.h"
+#include "hvg/domain/join.h"
 #include "hvg/domain/path_validator.h"
 #include "hvg/geometry/length.h"
 #include "hvg/search/anya.h"
@@ -30,30 +30,6 @@ Grid allBlocked(int width, int height) {
   Grid g(width, height);
   if (!g.empty()) g.setBlockedRect(0, 0, width - 1, height - 1, true);
   return g;
-}
-
-// The lattice vertex the search starts from for an end p of the path: p itself if it is a
-// lattice point, else the nearest corner (first in a fixed order on ties) of a free cell whose
-// closure holds p that p sees by a valid segment and that is not a pinch.
-std::optional<Vertex> joinVertex(const Grid& grid, const Point& p) {
-  if (isLattice(p)) return toVertex(p);
-  std::optional<Vertex> best;
-  double bestDistance = 0.0;
-  const int x0 = static_cast<int>(std::floor(p.x)), y0 = static_cast<int>(std::floor(p.y));
-  for (int cy = y0 - 1; cy <= y0; ++cy)
-    for (int cx = x0 - 1; cx <= x0; ++cx) {
-      if (grid.blocked(cx, cy) || p.x < cx || p.x > cx + 1 || p.y < cy || p.y > cy + 1) continue;
-      for (int k = 0; k < 4; ++k) {
-        const Vertex v{cx + (k & 1), cy + (k >> 1)};
-        const double d = distance(p, toPoint(v));
-        if ((best && d >= bestDistance) || grid.isPinch(v.x, v.y) ||
-            !checkSegment(grid, p, toPoint(v)).valid())
-          continue;
-        best = v;
-        bestDistance = d;
-      }
-    }
-  return best;
 }
 
 }  // namespace
