@@ -10,17 +10,14 @@
 #include <CGAL/Gmpq.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <iostream>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "hvg/domain/path_validator.h"
 #include "hvg/engine/hvg.h"
-#include "hvg/io/movingai.h"
 #include "hvg/search/planners.h"
 #include "hvg/util/error.h"
 #include "support/clearance.h"
@@ -260,35 +257,6 @@ TEST(InflateGrid, PlannerAndHvgPathsKeepTheirClearance) {
     }
   }
   EXPECT_GT(checked, 300);
-}
-
-// HVG_INFLATE_TIMING=1 prints inflateGrid's wall time on large maps (no timed assertion).
-TEST(InflateGrid, TimingOnLargeMaps) {
-  if (!std::getenv("HVG_INFLATE_TIMING")) GTEST_SKIP() << "set HVG_INFLATE_TIMING=1 to run";
-  std::vector<std::pair<std::string, hvg::Grid>> maps;
-  if (hvg::test::haveSharedMaps())
-    maps.emplace_back("Berlin_0_512", hvg::readMovingAiMap(hvg::test::sharedMapsDir() +
-                                                           "/street/512/Berlin_0_512.map"));
-  for (const int side : {512, 4096})
-    for (const double density : {0.1, 0.3})
-      maps.emplace_back(std::to_string(side) + "^2 at " + std::to_string(density),
-                        hvg::test::randomGrid(side, side, density, 5));
-  for (const auto& [name, g] : maps) {
-    for (const double r : {1.0, 3.0, 10.0}) {
-      std::vector<double> ms;
-      size_t free = 0;
-      for (int rep = 0; rep < 5; ++rep) {
-        const auto t0 = std::chrono::steady_clock::now();
-        free = hvg::inflateGrid(g, r).freeCount();
-        ms.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count());
-      }
-      std::sort(ms.begin(), ms.end());
-      std::cout << "[ timing   ] " << name << ", radius " << r << ": median " << ms[2] << " ms ("
-                << free << " of " << g.freeCount() << " free cells left)\n";
-    }
-  }
 }
 
 // The check itself can fail: a path on the original grid grazing an obstacle is caught.
