@@ -1,5 +1,6 @@
 // hvg gen: deterministic random maps like the HVG paper's.
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -47,7 +48,9 @@ int runGen(const GenArgs& a, bool haveSize, bool haveWidth, bool haveHeight) {
   }
   const Grid grid = randomMap(width, height, pct / 100.0, a.seed);
   OutputFiles files;
-  writeMovingAiMap(grid, files.stage(out));
+  std::ofstream file = files.open(out);
+  writeMovingAiMap(grid, file);
+  closeWritten(file, out);
   files.commit();
   const size_t cells = static_cast<size_t>(width) * static_cast<size_t>(height);
   std::cout << "wrote " << out << ": " << width << " x " << height << ", "

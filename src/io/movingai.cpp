@@ -334,17 +334,23 @@ Grid parseMovingAiMap(std::istream& in, const std::string& sourceName) {
                       sourceName);
 }
 
-void writeMovingAiMap(const Grid& grid, const std::string& path) {
+void writeMovingAiMap(const Grid& grid, std::ostream& out) {
   std::string text = "type octile\nheight " + std::to_string(grid.height()) + "\nwidth " +
                      std::to_string(grid.width()) + "\nmap\n";
   text.reserve(text.size() +
                static_cast<size_t>(grid.width() + 1) * static_cast<size_t>(grid.height()));
   text += grid.toString();
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+}
+
+void writeMovingAiMap(const Grid& grid, const std::string& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw Error("cannot write map file '" + path + "': " + std::strerror(errno));
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  writeMovingAiMap(grid, out);
+  errno = 0;
   out.close();
-  if (!out) throw Error("cannot write map file '" + path + "': write failed");
+  if (!out)
+    throw Error("cannot write map file '" + path + "': " + std::strerror(errno ? errno : EIO));
 }
 
 std::vector<ScenarioQuery> readScenario(const std::string& path) {

@@ -128,6 +128,10 @@ TEST_F(CliOutputsTest, DevicesArePlainWritesAndTheirErrorsExitOne) {
   EXPECT_TRUE(contains(full.err, "cannot write /dev/full: No space left on device")) << full.err;
   ASSERT_EQ(stat("/dev/full", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode));
+  // gen names the file the user gave and the reason.
+  const CliRun gen = hvg({"gen", "--size", "8", "--density", "20", "--out", "/dev/full"});
+  EXPECT_EQ(gen.code, 1);
+  EXPECT_TRUE(contains(gen.err, "cannot write /dev/full: No space left on device")) << gen.err;
   // A symbolic link to an output keeps pointing at the replaced file.
   writeFile("real.csv", "old\n");
   fs::create_symlink(file("real.csv"), file("link.csv"));

@@ -16,6 +16,8 @@ Grid readMovingAiMap(const std::string& path);
 Grid parseMovingAiMap(std::istream& in, const std::string& sourceName);
 /// Writes a MovingAI .map ('.' free, '@' blocked). Throws hvg::Error if the file cannot be written.
 void writeMovingAiMap(const Grid& grid, const std::string& path);
+/// Writes a MovingAI .map to a stream (the caller checks the stream's state).
+void writeMovingAiMap(const Grid& grid, std::ostream& out);
 
 /// One query of a scenario. Start and goal are cells; the benchmarks use their top-left corner
 /// (the lattice vertex (x, y)) as the query's lattice points.
