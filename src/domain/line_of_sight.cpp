@@ -1,7 +1,10 @@
-// The segment walk. The segment is put in a frame where it is x-major and runs left to right
-// (transposing the grid for steep segments); each column it crosses is then one word-level range
-// test on the grid's bits, and every comparison of the line's height with an integer is an exact
-// orientation test (int64 for lattice endpoints, CGAL's filtered predicate for doubles).
+// The segment walk (checkSegment) and the one segment predicate (lineOfSight). The walk puts the
+// segment in a frame where it is x-major and runs left to right (transposing the grid for steep
+// segments); each column it crosses is then one word-level range test on the grid's bits, and
+// every comparison of the line's height with an integer is an exact orientation test (int64 for
+// lattice endpoints, CGAL's filtered predicate for doubles). lineOfSight decides lattice segments
+// strip by strip on the grid's raw bit rows and columns (docs/geometry.md, "The segment
+// predicate") and lets the walk decide only segments with an end off the lattice.
 #include "hvg/domain/line_of_sight.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -189,6 +192,181 @@ const char* describe(SegmentRule rule) {
 
 SegmentCheck checkSegment(const Grid& grid, const Vertex& a, const Vertex& b) {
   return check<int64_t>(grid, a.x, a.y, b.x, b.y);
+}
+
+namespace {
+
+// The first set bit among bits lo .. hi (lo <= hi) of a bit strip, or -1.
+inline int64_t firstBit(const uint64_t* p, int64_t lo, int64_t hi) {
+  auto w = static_cast<size_t>(lo) >> 6;
+  const auto last = static_cast<size_t>(hi) >> 6;
+  uint64_t word = p[w] & (~uint64_t{0} << (lo & 63));
+  for (; w != last; word = p[++w])
+    if (word) return static_cast<int64_t>(w << 6) + __builtin_ctzll(word);
+  word &= ~uint64_t{0} >> (63 - (hi & 63));
+  return word ? static_cast<int64_t>(w << 6) + __builtin_ctzll(word) : -1;
+}
+
+inline bool bitAt(const uint64_t* p, int64_t i) {
+  return ((p[static_cast<size_t>(i) >> 6] >> (i & 63)) & 1U) != 0;
+}
+
+// Along a lattice line between cells c0 .. c1 of the strips p (before the line) and q (after
+// it), cell c at bit c + 1: invalid where both cells beside an edge are blocked (rule (b) along
+// a shared edge or the border) or, at an inner vertex, where a blocked cell before the line and
+// one after it meet there (the walk's "(up or previous up) and (down or previous down)"). With
+// more than one cell, the first rule is contained in the second at the neighbouring vertex.
+bool alongLine(const uint64_t* p, const uint64_t* q, int64_t c0, int64_t c1) {
+  if (c0 == c1) return !(bitAt(p, c0 + 1) && bitAt(q, c0 + 1));
+  const int64_t lo = c0 + 1;  // vertex c0 + 1 .. c1 at bits c0 + 1 .. c1: cells bit, bit + 1
+  const int64_t hi = c1;
+  const auto first = static_cast<size_t>(lo) >> 6;
+  const auto last = static_cast<size_t>(hi) >> 6;
+  for (size_t w = first;; ++w) {
+    const uint64_t p1 = (p[w] >> 1) | (p[w + 1] << 63);
+    const uint64_t q1 = (q[w] >> 1) | (q[w + 1] << 63);
+    uint64_t bad = (p[w] | p1) & (q[w] | q1);
+    if (w == first) bad &= ~uint64_t{0} << (lo & 63);
+    if (w == last) return (bad & (~uint64_t{0} >> (63 - (hi & 63)))) == 0;
+    if (bad) return false;
+  }
+}
+
+// Where a strip test found a blocked cell: strip j, bit (cell + 1).
+struct StripHit {
+  int64_t strip = -1;
+  int64_t bit = 0;
+};
+
+// A segment from (am, an) to (am + major, an + step * minor) of a frame where it is x-major
+// (0 < minor <= major): strip j (0 <= j < minor) lies between the minor lines an + step * j and
+// an + step * (j + 1), strip(j) its bits (cell c at bit c + 1). The segment crosses the minor
+// lines at m_j = am + j * major / minor and meets cells floor(m_j) .. ceil(m_{j+1}) - 1 of strip
+// j; where m_j is an integer (0 < j < minor) it passes through a lattice vertex and is pinched
+// there if cell m_j - 1 of strip j and cell m_j of strip j - 1 are blocked. These are all of
+// checkSegment's rules for such a segment inside the map. The m_j are stepped exactly (quotient
+// and remainder), strips alternately from both ends: blocked segments are mostly blocked near one.
+// A blocked cell found by a strip test is written to hit (rule (a); a pinch leaves it alone).
+bool acrossStrips(const uint64_t* strip0, ptrdiff_t stride, int64_t am, int64_t major,
+                  int64_t minor, StripHit& hit) {
+  auto strip = [&](int64_t j) { return strip0 + static_cast<ptrdiff_t>(j) * stride; };
+  auto pinched = [&](int64_t j, int64_t x) {  // vertex x between strips j - 1 and j
+    return bitAt(strip(j), x) && bitAt(strip(j - 1), x + 1);
+  };
+  auto blocked = [&](int64_t j, int64_t lo, int64_t hi) {
+    const int64_t bit = firstBit(strip(j), lo, hi);
+    if (bit < 0) return false;
+    hit = {j, bit};
+    return true;
+  };
+  const int64_t stepQ = major / minor;
+  const int64_t stepR = major % minor;
+  int64_t jf = 0, qf = 0, rf = 0;          // front: m_jf = am + qf + rf / minor
+  int64_t jb = minor, qb = major, rb = 0;  // back: m_jb
+  while (true) {
+    const int64_t lo = am + qf;  // strip jf, from a's end
+    qf += stepQ;
+    rf += stepR;
+    if (rf >= minor) {
+      rf -= minor;
+      ++qf;
+    }
+    if (blocked(jf, lo + 1, am + qf + (rf != 0))) return false;
+    if (++jf >= jb) return true;
+    if (rf == 0 && pinched(jf, am + qf)) return false;
+    const int64_t hi = am + qb + (rb != 0);  // strip jb - 1, from b's end (hi: its bit + 1)
+    qb -= stepQ;
+    rb -= stepR;
+    if (rb < 0) {
+      rb += minor;
+      --qb;
+    }
+    if (blocked(--jb, am + qb + 1, hi)) return false;
+    if (jf >= jb) return true;
+    if (rb == 0 && pinched(jb, am + qb)) return false;
+  }
+}
+
+// An exact negative test for a segment with an end off the lattice (an RRT path's s or g): true
+// only if the segment meets the interior of a blocked cell. The points a + i (b - a) / n at every
+// half cell along the major axis, alternately from both ends, are computed in doubles (within
+// about 3 ulps of the larger coordinate of the true point at that parameter: far below 1e-7
+// cells on any map that fits in memory), so one found at least 1e-7 inside a blocked cell proves
+// that the segment meets that cell's interior (rule (a)). Both ends lie inside [0, W] x [0, H],
+// so truncation is the floor.
+bool sampledBlocked(const Grid& grid, const Point& a, const Point& b) {
+  constexpr double kInside = 1e-7;
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  const double major = std::max(std::abs(dx), std::abs(dy));
+  const auto n = static_cast<int64_t>(2.0 * major) + 1;
+  if (n < 2) return false;
+  const double sx = dx / static_cast<double>(n);
+  const double sy = dy / static_cast<double>(n);
+  auto hit = [&](int64_t i) {
+    const double x = a.x + static_cast<double>(i) * sx;
+    const double y = a.y + static_cast<double>(i) * sy;
+    const auto cx = static_cast<int64_t>(x);
+    const auto cy = static_cast<int64_t>(y);
+    const double fx = x - static_cast<double>(cx);
+    const double fy = y - static_cast<double>(cy);
+    if (fx < kInside || fx > 1.0 - kInside || fy < kInside || fy > 1.0 - kInside) return false;
+    return grid.blocked(static_cast<int>(cx), static_cast<int>(cy));
+  };
+  for (int64_t lo = 1, hi = n - 1; lo <= hi; ++lo, --hi)
+    if (hit(lo) || (hi != lo && hit(hi))) return true;
+  return false;
+}
+
+}  // namespace
+
+bool lineOfSight(const Grid& grid, const Vertex& a, const Vertex& b, Vertex* blockedCell) {
+  if (a == b) return true;
+  if (!grid.contains(a) || !grid.contains(b)) return false;
+  if (a.y == b.y)
+    return alongLine(grid.rowBits(a.y - 1), grid.rowBits(a.y), std::min(a.x, b.x),
+                     std::max(a.x, b.x) - 1);
+  if (a.x == b.x)
+    return alongLine(grid.columnBits(a.x - 1), grid.columnBits(a.x), std::min(a.y, b.y),
+                     std::max(a.y, b.y) - 1);
+  const int64_t dx = int64_t{b.x} - a.x;
+  const int64_t dy = int64_t{b.y} - a.y;
+  const bool steep = std::abs(dy) > std::abs(dx);
+  // Frame: the major axis left to right from s; the minor coordinate an steps up or down.
+  const bool flip = steep ? dy < 0 : dx < 0;
+  const Vertex& s = flip ? b : a;
+  const int64_t major = std::abs(steep ? dy : dx);
+  const int64_t minor = std::abs(steep ? dx : dy);
+  const bool up = steep ? (flip ? -dx : dx) > 0 : (flip ? -dy : dy) > 0;
+  const int an = steep ? s.x : s.y;
+  const int k0 = up ? an : an - 1;  // strip 0
+  const uint64_t* strip0 = steep ? grid.columnBits(k0) : grid.rowBits(k0);
+  const auto words = static_cast<ptrdiff_t>(steep ? grid.columnWords() : grid.rowWords());
+  StripHit hit;
+  if (acrossStrips(strip0, up ? words : -words, steep ? s.y : s.x, major, minor, hit)) return true;
+  if (blockedCell && hit.strip >= 0) {
+    const auto k = static_cast<int32_t>(up ? an + hit.strip : an - 1 - hit.strip);
+    const auto c = static_cast<int32_t>(hit.bit - 1);
+    *blockedCell = steep ? Vertex{k, c} : Vertex{c, k};
+  }
+  return false;
+}
+
+bool lineOfSight(const Grid& grid, const Vertex& a, const Vertex& b) {
+  return lineOfSight(grid, a, b, nullptr);
+}
+
+bool lineOfSight(const Grid& grid, const Point& a, const Point& b) {
+  constexpr double kLatticeRange = 1e9;  // checkSegment's integer range
+  if (isLattice(a) && isLattice(b) && std::abs(a.x) < kLatticeRange &&
+      std::abs(a.y) < kLatticeRange && std::abs(b.x) < kLatticeRange &&
+      std::abs(b.y) < kLatticeRange)
+    return lineOfSight(grid, toVertex(a), toVertex(b));
+  const auto inside = [&](const Point& p) {
+    return p.x >= 0 && p.y >= 0 && p.x <= grid.width() && p.y <= grid.height();
+  };
+  if (inside(a) && inside(b) && sampledBlocked(grid, a, b)) return false;
+  return checkSegment(grid, a, b).valid();
 }
 
 SegmentCheck checkSegment(const Grid& grid, const Point& a, const Point& b) {

@@ -67,8 +67,10 @@ PathCheck validatePath(const Grid& grid, const Path& path) {
     const Point& a = path[at[k - 1]];
     const Point& b = path[at[k]];
     const size_t seg = at[k] - 1;
-    const SegmentCheck s = unitMoveAllowed(grid, a, b) ? SegmentCheck{} : checkSegment(grid, a, b);
-    if (!s.valid()) {
+    // The one predicate decides; the walk only runs on a failure, for the report.
+    const bool clear = unitMoveAllowed(grid, a, b) || lineOfSight(grid, a, b);
+    if (!clear) {
+      const SegmentCheck s = checkSegment(grid, a, b);
       const bool cross = s.rule == SegmentRule::kCrossesBlockedCell;
       std::string where = cross ? " at cell (" : " at (";
       where += std::to_string(s.x) + ", " + std::to_string(s.y) + ")";

@@ -136,14 +136,6 @@ class ShadowTable {
   std::vector<uint64_t> covered_;
 };
 
-/// The segment between lattice vertices a != b (inside the map) passes checkSegment: the same
-/// answer as lineOfSight(grid, a, b), decided with one word-level test per strip of cells.
-bool latticeSegmentClear(const Grid& grid, const Vertex& a, const Vertex& b);
-
-/// True only if the segment a-b (inside the map's closure) meets the interior of a blocked cell
-/// (so lineOfSight is false); false says nothing. For segments with a non-lattice end.
-bool sampledBlocked(const Grid& grid, const Point& a, const Point& b);
-
 struct GraphSearch {
   bool found = false;
   std::vector<size_t> vertexPath;  ///< indices into the vertices, s to g

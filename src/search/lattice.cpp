@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "hvg/domain/lattice_moves.h"
+#include "hvg/domain/line_of_sight.h"
 #include "hvg/util/error.h"
 
 namespace hvg {
@@ -107,106 +108,8 @@ int arrivalWedge(uint8_t mask, int arrived) {
   return pinchWedge(mask, kDirX[back], kDirY[back]);
 }
 
-namespace {
-
-// The segment in a frame where it is x-major: frame cell (c, r) is cell c of line r, a row of
-// the grid, or a column when the frame is transposed (steep segments).
-template <bool kTransposed>
-struct Frame {
-  const Grid& grid;
-  Grid::LineView line(int r) const { return kTransposed ? grid.column(r) : grid.row(r); }
-  bool blocked(int c, int r) const { return kTransposed ? grid.blocked(r, c) : grid.blocked(c, r); }
-  // Any blocked cell c0 .. c1 (c0 <= c1) of line r.
-  bool anyBlocked(int r, int c0, int c1) const {
-    const Grid::LineView l = line(r);
-    for (;; c0 += 64) {
-      const uint64_t w = l.word(c0);
-      if (c1 - c0 <= 63) return (w & (~uint64_t{0} >> (63 - (c1 - c0)))) != 0;
-      if (w) return true;
-    }
-  }
-};
-
-constexpr uint64_t kLow63 = ~uint64_t{0} >> 1;
-
-// Along lattice line y from x = a to x = b (a < b): invalid where both cells beside an edge are
-// blocked, or at an inner vertex where the blocked cells of both sides meet (a pinch or a wall
-// end against a wall end).
-template <bool kTransposed>
-bool alongLine(const Frame<kTransposed>& f, int y, int a, int b) {
-  const Grid::LineView up = f.line(y);
-  const Grid::LineView down = f.line(y - 1);
-  for (int base = a; base < b; base += 63) {
-    const uint64_t u0 = up.word(base - 1);  // bit k: the cell before vertex base + k
-    const uint64_t d0 = down.word(base - 1);
-    const uint64_t u1 = u0 >> 1;  // bit k: the cell after it (the edge base + k -> base + k + 1)
-    const uint64_t d1 = d0 >> 1;
-    uint64_t bad = (u1 & d1) | ((u0 | u1) & (d0 | d1) & (base == a ? ~uint64_t{1} : ~uint64_t{0}));
-    bad &= kLow63;
-    if (b - base < 63) bad &= (uint64_t{1} << (b - base)) - 1;  // edges base .. b - 1
-    if (bad) return false;
-  }
-  return true;
-}
-
-// ax, ay -> bx, by with 0 < |by - ay| <= |bx - ax|, in frame coordinates. The segment crosses
-// the strips of cells between consecutive lines one by one; in each it meets a run of cells,
-// tested a word at a time, and between strips it may pass through a lattice vertex, where the
-// two cells it does not enter must not both be blocked.
-template <bool kTransposed>
-bool acrossLines(const Frame<kTransposed>& f, int ax, int ay, int bx, int by) {
-  if (bx < ax) {
-    std::swap(ax, bx);
-    std::swap(ay, by);
-  }
-  const int dx = bx - ax;
-  const int s = by > ay ? 1 : -1;
-  const int dy = s * (by - ay);
-  const int step = dx / dy;
-  const int stepRem = dx % dy;
-  // Strip j (0 <= j < dy) is crossed from x = ax + j*dx/dy to ax + (j+1)*dx/dy: p, rem are the
-  // floor and remainder of j*dx/dy.
-  int p = 0;
-  int rem = 0;
-  for (int j = 0; j < dy; ++j) {
-    int p1 = p + step;
-    int rem1 = rem + stepRem;
-    if (rem1 >= dy) {
-      rem1 -= dy;
-      ++p1;
-    }
-    const int r = s > 0 ? ay + j : ay - 1 - j;
-    const int last = rem1 == 0 ? p1 - 1 : p1;
-    if (f.anyBlocked(r, ax + p, ax + last)) return false;
-    if (rem1 == 0 && j + 1 < dy) {  // through the lattice vertex (x, y)
-      const int x = ax + p1;
-      const int y = ay + s * (j + 1);
-      const bool pinched = s > 0 ? f.blocked(x - 1, y) && f.blocked(x, y - 1)
-                                 : f.blocked(x - 1, y - 1) && f.blocked(x, y);
-      if (pinched) return false;
-    }
-    p = p1;
-    rem = rem1;
-  }
-  return true;
-}
-
-template <bool kTransposed>
-bool walkLattice(const Grid& grid, int ax, int ay, int bx, int by) {
-  const Frame<kTransposed> f{grid};
-  if (ay == by) return alongLine(f, ay, std::min(ax, bx), std::max(ax, bx));
-  return acrossLines(f, ax, ay, bx, by);
-}
-
-}  // namespace
-
 bool latticeLineOfSight(const Grid& grid, const Vertex& a, const Vertex& b) {
-  if (a == b) return true;
-  if (!grid.contains(a) || !grid.contains(b)) return false;
-  const int dx = std::abs(b.x - a.x);
-  const int dy = std::abs(b.y - a.y);
-  if (dy > dx) return walkLattice<true>(grid, a.y, a.x, b.y, b.x);
-  return walkLattice<false>(grid, a.x, a.y, b.x, b.y);
+  return lineOfSight(grid, a, b);
 }
 
 void checkEndpoint(const Grid& grid, const Vertex& v, const char* which, const char* searchName) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hvg/domain/lattice_moves.h"
+#include "hvg/domain/line_of_sight.h"
 #include "hvg/search/lattice_search.h"
 #include "hvg/util/error.h"
 
@@ -83,7 +84,7 @@ SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& go
       // Check the assumed shortcut; fall back to the best expanded neighbour.
       const Vertex pv = vertexOf(cur.parent);
       ++result.lineOfSightTests;
-      if (!latticeLineOfSight(grid_, pv, v) || !mayLeave(cur.parent, v.x - pv.x, v.y - pv.y)) {
+      if (!lineOfSight(grid_, pv, v) || !mayLeave(cur.parent, v.x - pv.x, v.y - pv.y)) {
         ++result.lineOfSightFailures;
         double best = std::numeric_limits<double>::infinity();
         uint32_t bestState = e.node;
@@ -143,7 +144,7 @@ SearchResult AnyAngleLatticeSearch::search(const Vertex& start, const Vertex& go
           bool visible = lazy_;
           if (!lazy_) {
             ++result.lineOfSightTests;
-            visible = latticeLineOfSight(grid_, pv, n);
+            visible = lineOfSight(grid_, pv, n);
             result.lineOfSightFailures += !visible;
           }
           if (visible) {

@@ -1,6 +1,7 @@
 // An independent brute-force reference of segment validity, written from the definition in
-// docs/geometry.md and compared with checkSegment. It shares no method with the segment walk of
-// src/domain/line_of_sight.cpp: it cuts the segment at every crossing with a lattice line
+// docs/geometry.md and compared with checkSegment and lineOfSight (and the blocked cell
+// lineOfSight names). It shares no method with the segment tests of src/domain/line_of_sight.cpp:
+// it cuts the segment at every crossing with a lattice line
 // (exact rational parameters), so that each open piece lies in one open cell or one open cell
 // edge, and evaluates the rules at the crossings and at the midpoints of the pieces:
 //   (a) a midpoint in the open interior of a blocked cell;
@@ -245,6 +246,8 @@ void compare(const Grid& g, const P& pa, const P& pb, const QPoint<Q>& a, const 
   if (checkCells && crossesByCells(g, a, b) != ref.crossesBlocked)
     fail("the two reference methods for rule (a) disagree");
   for (int dir = 0; dir < 2; ++dir) {
+    if ((dir == 0 ? lineOfSight(g, pa, pb) : lineOfSight(g, pb, pa)) != ref.valid())
+      fail(std::string("lineOfSight ") + (dir ? "(reversed) " : "") + "disagrees");
     const SegmentCheck c = dir == 0 ? checkSegment(g, pa, pb) : checkSegment(g, pb, pa);
     if (c.valid() != ref.valid()) {
       fail(std::string("checkSegment ") + (dir ? "(reversed) " : "") + "says " + describe(c.rule) +
@@ -281,6 +284,14 @@ void allLatticePairs(const Grid& g, Tally& tally) {
       const QPoint<SmallQ> a{vs[i].x, vs[i].y};
       const QPoint<SmallQ> b{vs[j].x, vs[j].y};
       compare(g, vs[i], vs[j], a, b, true, tally);
+      // The blocked cell lineOfSight names is one whose interior the segment meets.
+      Vertex cell{-1000, -1000};
+      if (!lineOfSight(g, vs[i], vs[j], &cell) && cell.x != -1000 &&
+          (!g.blocked(cell.x, cell.y) || !meetsCellInterior(a, b, cell.x, cell.y)))
+        ADD_FAILURE() << "lineOfSight names cell (" << cell.x << ", " << cell.y
+                      << "), not a blocked cell the segment meets: " << show(a) << " -> " << show(b)
+                      << "\n"
+                      << g.toString();
     }
 }
 

@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "hvg/domain/line_of_sight.h"
+#include "support/test_support.h"
 
 namespace hvg {
 namespace {
@@ -20,6 +22,8 @@ void expectRule(const Grid& g, Point a, Point b, SegmentRule rule, int x, int y)
   const SegmentCheck c = checkSegment(g, a, b);
   EXPECT_EQ(c.rule, rule) << "(" << a.x << "," << a.y << ")->(" << b.x << "," << b.y << ") "
                           << describe(c.rule);
+  EXPECT_EQ(lineOfSight(g, a, b), rule == SegmentRule::kValid);
+  EXPECT_EQ(lineOfSight(g, b, a), rule == SegmentRule::kValid);
   if (c.rule == rule && rule != SegmentRule::kValid) {
     EXPECT_EQ(c.x, x) << "(" << a.x << "," << a.y << ")->(" << b.x << "," << b.y << ")";
     EXPECT_EQ(c.y, y) << "(" << a.x << "," << a.y << ")->(" << b.x << "," << b.y << ")";
@@ -188,6 +192,71 @@ TEST(LineOfSight, LongSegmentsOnALargeMap) {
   EXPECT_TRUE(lineOfSight(g, Point{0, 100.5}, Point{300, 100.5}));
   EXPECT_FALSE(lineOfSight(g, Point{0, 100.5}, Point{300, 101.5}));
   EXPECT_TRUE(lineOfSight(g, Vertex{0, 100}, Vertex{300, 101}));  // y from 100 to 101: in the gap
+}
+
+// The one predicate against the walk: lineOfSight gives checkSegment's verdict on every pair of
+// lattice vertices of small random grids (pinches, borders, axis-parallel runs, diagonals through
+// vertices, both directions), on random long pairs of larger ones, and on random segments with
+// ends off the lattice (cell centres, arbitrary points, lattice points mixed), where its sampled
+// pre-test must only ever reject segments the walk rejects.
+TEST(LineOfSight, OnePredicateAgreesWithTheWalk) {
+  size_t checked = 0;
+  size_t clear = 0;
+  for (int size : {1, 3, 9, 17}) {
+    for (double density : {0.1, 0.3, 0.5}) {
+      const Grid g = test::randomGrid(size, size + 2, density, 77 + size);
+      for (int ay = 0; ay <= g.height(); ++ay)
+        for (int ax = 0; ax <= g.width(); ++ax)
+          for (int by = 0; by <= g.height(); ++by)
+            for (int bx = 0; bx <= g.width(); ++bx) {
+              const Vertex a{ax, ay};
+              const Vertex b{bx, by};
+              const bool expected = checkSegment(g, a, b).valid();
+              ASSERT_EQ(lineOfSight(g, a, b), expected)
+                  << size << " " << density << " (" << ax << "," << ay << ")-(" << bx << "," << by
+                  << ")";
+              ++checked;
+              clear += expected;
+            }
+    }
+  }
+  std::mt19937 rng(5);
+  for (double density : {0.02, 0.1, 0.4}) {
+    const Grid g = test::randomGrid(300, 200, density, 9);
+    std::uniform_int_distribution<int> x(0, g.width());
+    std::uniform_int_distribution<int> y(0, g.height());
+    for (int i = 0; i < 20000; ++i) {
+      const Vertex a{x(rng), y(rng)};
+      const Vertex b{x(rng), y(rng)};
+      const bool expected = checkSegment(g, a, b).valid();
+      ASSERT_EQ(lineOfSight(g, a, b), expected)
+          << density << " (" << a.x << "," << a.y << ")-(" << b.x << "," << b.y << ")";
+      ASSERT_EQ(lineOfSight(g, toPoint(a), toPoint(b)), expected);
+      ++checked;
+      clear += expected;
+    }
+  }
+  EXPECT_GT(checked, 200000U);
+  EXPECT_GT(clear, 10000U);  // both answers are exercised
+  size_t blocked = 0;
+  for (double density : {0.05, 0.2, 0.4}) {
+    const Grid g = test::randomGrid(120, 90, density, 21);
+    std::uniform_real_distribution<double> x(0.0, g.width());
+    std::uniform_real_distribution<double> y(0.0, g.height());
+    std::uniform_int_distribution<int> ix(0, g.width());
+    std::uniform_int_distribution<int> iy(0, g.height());
+    for (int i = 0; i < 20000; ++i) {
+      const Point a = i % 3 == 0 ? Point{std::floor(x(rng)) + 0.5, std::floor(y(rng)) + 0.5}
+                                 : Point{x(rng), y(rng)};
+      const Point b = i % 2 == 0 ? Point{static_cast<double>(ix(rng)), static_cast<double>(iy(rng))}
+                                 : Point{x(rng), y(rng)};
+      const bool expected = checkSegment(g, a, b).valid();
+      ASSERT_EQ(lineOfSight(g, a, b), expected)
+          << density << " (" << a.x << "," << a.y << ")-(" << b.x << "," << b.y << ")";
+      blocked += !expected;
+    }
+  }
+  EXPECT_GT(blocked, 10000U);
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ TEST(LatticeLineOfSight, AgreesWithCheckSegment) {
         for (int by = 0; by <= g.height(); ++by)
           for (int bx = 0; bx <= g.width(); ++bx) {
             const Vertex a{ax, ay}, b{bx, by};
-            const bool expected = lineOfSight(g, a, b);
+            const bool expected = checkSegment(g, a, b).valid();
             ASSERT_EQ(search_detail::latticeLineOfSight(g, a, b), expected)
                 << "(" << ax << "," << ay << ") -> (" << bx << "," << by << ")\n"
                 << g.toString();
@@ -96,7 +96,7 @@ TEST(LatticeLineOfSight, AgreesWithCheckSegment) {
       if (i % 4 == 2) b.x = a.x;
       if (i % 8 == 3) b = {a.x + 64 * static_cast<int>(rng() % 3) - 64, a.y + 1};  // runs of 64
       if (i % 8 == 7) b = {a.x - 1, a.y + 64 * static_cast<int>(rng() % 3) - 64};
-      const bool expected = lineOfSight(g, a, b);
+      const bool expected = checkSegment(g, a, b).valid();
       ASSERT_EQ(search_detail::latticeLineOfSight(g, a, b), expected)
           << "(" << a.x << "," << a.y << ") -> (" << b.x << "," << b.y << ") seed " << seed;
       ++tested;

@@ -41,11 +41,19 @@ SegmentCheck checkSegment(const Grid& grid, const Vertex& a, const Vertex& b);
 /// Exact check between arbitrary points (CGAL's filtered exact orientation predicate).
 SegmentCheck checkSegment(const Grid& grid, const Point& a, const Point& b);
 
-inline bool lineOfSight(const Grid& grid, const Vertex& a, const Vertex& b) {
-  return checkSegment(grid, a, b).valid();
-}
-inline bool lineOfSight(const Grid& grid, const Point& a, const Point& b) {
-  return checkSegment(grid, a, b).valid();
-}
+/// The one segment predicate: checkSegment(grid, a, b).valid(), decided faster. Between lattice
+/// vertices inside the map: one word-level test per strip of cells the segment crosses and a
+/// look at each lattice vertex it passes through (integers only). Theta*, Lazy Theta*, HVG and
+/// the validator call it.
+bool lineOfSight(const Grid& grid, const Vertex& a, const Vertex& b);
+/// lineOfSight(grid, a, b); when the answer is false because the segment meets the interior of
+/// a blocked cell and blockedCell is not null, *blockedCell is set to one such cell (the first a
+/// strip test found; the segment may meet others nearer an end). Otherwise *blockedCell is left
+/// unchanged.
+bool lineOfSight(const Grid& grid, const Vertex& a, const Vertex& b, Vertex* blockedCell);
+/// As lineOfSight(grid, Vertex, Vertex) when both points are lattice vertices; otherwise points
+/// sampled along the segment in doubles reject most blocked segments (a sample well inside a
+/// blocked cell proves rule (a)), and the exact walk of checkSegment decides the rest.
+bool lineOfSight(const Grid& grid, const Point& a, const Point& b);
 
 }  // namespace hvg

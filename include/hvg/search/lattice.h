@@ -89,8 +89,8 @@ bool turnAllowed(uint8_t mask, int arrived, int leave);
 /// The wedge (0 or 1) of a pinch a path is in after arriving by direction `arrived`.
 int arrivalWedge(uint8_t mask, int arrived);
 
-/// lineOfSight(grid, a, b) for lattice vertices, by an integer walk over the cells the segment
-/// crosses (the same rules, docs/geometry.md; the any-angle searches call it on every shortcut).
+/// lineOfSight(grid, a, b) (hvg/domain/line_of_sight.h), the one segment predicate; kept for
+/// callers of this name.
 bool latticeLineOfSight(const Grid& grid, const Vertex& a, const Vertex& b);
 
 /// Throws hvg::Error unless v is a lattice vertex of the map touching a free cell.
