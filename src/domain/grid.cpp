@@ -1,9 +1,11 @@
 #include "hvg/domain/grid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "hvg/util/error.h"
 
@@ -49,6 +51,59 @@ Grid::Grid(int width, int height) {
   for (int x = 0; x < width; ++x)
     std::copy(col.begin(), col.end(),
               cols_.begin() + static_cast<std::ptrdiff_t>((x + 1) * colWords_));
+}
+
+uint64_t Grid::newId() {
+  static std::atomic<uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
+Grid::Grid(const Grid& other)
+    : width_(other.width_),
+      height_(other.height_),
+      rowWords_(other.rowWords_),
+      colWords_(other.colWords_),
+      revision_(other.revision_),
+      rows_(other.rows_),
+      cols_(other.cols_) {}
+
+Grid& Grid::operator=(const Grid& other) {
+  if (this != &other) {
+    Grid copy(other);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
+Grid::Grid(Grid&& other) noexcept
+    : width_(other.width_),
+      height_(other.height_),
+      rowWords_(other.rowWords_),
+      colWords_(other.colWords_),
+      revision_(other.revision_),
+      rows_(std::move(other.rows_)),
+      cols_(std::move(other.cols_)) {
+  other = Grid();
+}
+
+Grid& Grid::operator=(Grid&& other) noexcept {
+  if (this != &other) {
+    width_ = other.width_;
+    height_ = other.height_;
+    rowWords_ = other.rowWords_;
+    colWords_ = other.colWords_;
+    revision_ = other.revision_;
+    rows_ = std::move(other.rows_);
+    cols_ = std::move(other.cols_);
+    id_ = newId();
+    other.width_ = other.height_ = 0;
+    other.rowWords_ = other.colWords_ = 0;
+    other.revision_ = 0;
+    other.rows_.clear();
+    other.cols_.clear();
+    other.id_ = newId();
+  }
+  return *this;
 }
 
 Grid::Grid(int width, int height, const std::vector<uint8_t>& blocked) : Grid(width, height) {

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hvg/domain/grid.h"
@@ -224,6 +226,27 @@ TEST(GridTest, EditsInPlaceKeepRowsAndColumnsConsistent) {
   EXPECT_THROW(g.setBlockedRect(0, 0, 70, 3, true), Error);
   EXPECT_THROW(g.setBlockedRect(5, 0, 4, 3, true), Error);
   EXPECT_EQ(g.freeCount(), 70U * 67U);  // a refused rectangle changes nothing
+}
+
+// Copies and moves make grids of their own id; edits keep it (and bump revision()).
+TEST(GridTest, CopiesAndMovesGetTheirOwnId) {
+  Grid a = test::randomGrid(20, 10, 0.2, 5);
+  const Grid b = a;
+  EXPECT_NE(a.id(), b.id());
+  EXPECT_EQ(a.revision(), b.revision());
+  Grid c = std::move(a);
+  EXPECT_NE(c.id(), b.id());
+  // A moved-from grid is empty, with an id of its own.
+  EXPECT_NE(a.id(), c.id());  // NOLINT(bugprone-use-after-move,clang-analyzer-cplusplus.Move)
+  EXPECT_TRUE(a.empty());     // NOLINT(bugprone-use-after-move,clang-analyzer-cplusplus.Move)
+  Grid d(3, 3);
+  const uint64_t before = d.id();
+  d = b;
+  EXPECT_NE(d.id(), before);
+  EXPECT_NE(d.id(), b.id());
+  const uint64_t id = d.id();
+  d.setBlocked(1, 1, !d.blocked(1, 1));
+  EXPECT_EQ(d.id(), id);
 }
 
 }  // namespace

@@ -56,6 +56,20 @@ class Grid {
   /// Counts the edits that changed a cell since construction. Objects that cache facts derived
   /// from the grid (the searches' lattice tables) compare it to rebuild them.
   uint64_t revision() const { return revision_; }
+  /// A number no other Grid object of the process has had: a new one at construction, copy,
+  /// assignment and move (edits keep it and bump revision()). (id(), revision()) names the cells'
+  /// content, for caches not bound to one grid object (the HVG engine's scan tables).
+  uint64_t id() const { return id_; }
+
+  /// Copies the cells; the copy has an id() of its own.
+  Grid(const Grid& other);
+  /// Copies the cells; this grid gets a new id().
+  Grid& operator=(const Grid& other);
+  /// Takes the cells; both grids get a new id().
+  Grid(Grid&& other) noexcept;
+  /// Takes the cells; both grids get a new id().
+  Grid& operator=(Grid&& other) noexcept;
+  ~Grid() = default;
 
   /// Number of free cells.
   size_t freeCount() const;
@@ -154,6 +168,8 @@ class Grid {
   size_t rowWords_ = 0;
   size_t colWords_ = 0;
   uint64_t revision_ = 0;
+  uint64_t id_ = newId();
+  static uint64_t newId();
   std::vector<uint64_t> rows_;  // (H + 2) rows, border included
   std::vector<uint64_t> cols_;  // (W + 2) columns, border included
 };
