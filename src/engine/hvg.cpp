@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 
@@ -72,8 +74,76 @@ void chooseOutput(const Grid& grid, const Path& path,
 
 }  // namespace
 
+namespace detail {
+
+// The scan tables of the last grid the engine ran on, shared by concurrent calls. They are built
+// once the scans made on one content of a grid without them would have paid for them (about one
+// scan per kCellsPerScan cells: a 512 x 512 map builds them at its second query, a 6000 x 6000
+// one after a dozen), and a call takes them if they match its grid's content. Results never
+// depend on them (the same stops either way), only speed.
+struct EngineCache {
+  static constexpr uint64_t kCellsPerScan = 400;
+  std::mutex mutex;
+  std::shared_ptr<const ScanTables> tables;
+  uint64_t gridId = 0;  // the content the scan count is for
+  uint64_t revision = 0;
+  uint64_t scans = 0;  // scans made on it without tables
+
+  std::shared_ptr<const ScanTables> tablesFor(const Grid& grid, size_t newScans,
+                                              const StopCondition& stop, double& builtMicros) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (tables && tables->matches(grid)) return tables;
+      if (gridId != grid.id() || revision != grid.revision()) {
+        gridId = grid.id();
+        revision = grid.revision();
+        scans = 0;
+      }
+      const uint64_t cells = static_cast<uint64_t>(grid.width()) * grid.height();
+      scans += newScans;
+      if (scans * kCellsPerScan < cells) return nullptr;
+    }
+    auto built = std::make_shared<ScanTables>();
+    if (!buildScanTables(grid, stop, *built)) return nullptr;  // stopped: scan without them
+    builtMicros = built->buildMicros;
+    const std::lock_guard<std::mutex> lock(mutex);
+    tables = built;
+    return built;
+  }
+};
+
+}  // namespace detail
+
+namespace {
+
+// The scans, read from the cache's tables when it has (or now builds) them for this grid.
+std::vector<ScanStop> scanStep(const Grid& grid, const std::vector<detail::ScanOrigin>& origins,
+                               detail::EngineCache* cache, ThreadPool* pool, size_t threshold,
+                               const StopCondition& stop, HvgStats& stats) {
+  const std::shared_ptr<const detail::ScanTables> tables =
+      cache ? cache->tablesFor(grid, origins.size(), stop, stats.tableMicros) : nullptr;
+  stats.scansFromTables = tables != nullptr;
+  return tables ? detail::runScans(grid, *tables, origins, pool, threshold, stop)
+                : detail::runScans(grid, origins, pool, threshold, stop);
+}
+
+void recordSearch(const detail::GraphSearch& found, HvgStats& stats) {
+  stats.stopped = found.stopped;
+  stats.edgesTested = found.edgesTested;
+  stats.edgesKept = found.edgesKept;
+  stats.edgesShadowed = found.shadowed;
+  stats.expanded = found.expanded;
+  stats.candidates = found.candidates;
+  stats.graphMicros = found.graphMicros;
+  stats.searchMicros = found.searchMicros;
+}
+
+}  // namespace
+
 HvgEngine::HvgEngine(HvgOptions options)
-    : options_(options), pool_(std::make_unique<ThreadPool>(options.threads)) {}
+    : options_(options),
+      pool_(std::make_unique<ThreadPool>(options.threads)),
+      cache_(std::make_unique<detail::EngineCache>()) {}
 
 HvgEngine::~HvgEngine() = default;
 
@@ -117,7 +187,8 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path, const StopCondition
   const std::vector<Vertex> corners = detail::pathCorners(grid, crossings);
   const std::vector<detail::ScanOrigin> origins = detail::scanOrigins(crossings);
   // Scans, two per origin, and the corner families V_h, V_v they stop at.
-  const std::vector<ScanStop> stops = detail::runScans(grid, origins, pool, threshold, stop);
+  const std::vector<ScanStop> stops = scanStep(
+      grid, origins, options_.scanTables ? cache_.get() : nullptr, pool, threshold, stop, r.stats);
   if (stop.stopped()) {
     r.path = path;
     r.length = r.inputLength;
@@ -143,14 +214,7 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path, const StopCondition
   const double bound = r.inputLength * (1.0 + 1e-9) + 1e-9;
   const detail::GraphSearch found =
       detail::searchGraph(grid, vertices, bound, pool, threshold, options_.shadowThreshold, stop);
-  r.stats.stopped = found.stopped;
-  r.stats.edgesTested = found.edgesTested;
-  r.stats.edgesKept = found.edgesKept;
-  r.stats.edgesShadowed = found.shadowed;
-  r.stats.expanded = found.expanded;
-  r.stats.candidates = found.candidates;
-  r.stats.graphMicros = found.graphMicros;
-  r.stats.searchMicros = found.searchMicros;
+  recordSearch(found, r.stats);
 
   // Fallback: the input unless the graph's path is valid and no longer.
   chooseOutput(grid, path, vertices, found, r);

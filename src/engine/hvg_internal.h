@@ -77,12 +77,43 @@ struct ScanOrigin {
 /// horizontal crossings followed by the vertical ones (the only slot <-> crossing mapping).
 std::vector<ScanOrigin> scanOrigins(const PathCrossings& crossings);
 
+/// The per-map scan tables: for every lattice line (horizontal y = 0 .. H, vertical x = 0 .. W)
+/// the vertices where a forward scan stops (a convex corner, or the next unit move blocked),
+/// where a backward one stops, and the convex corners, a bit per vertex (vertex i at bit i + 1, as
+/// in hvg_scan.cpp), so a scan reads one word of stops per 64 vertices. Built for one content of
+/// one grid (Grid::id(), Grid::revision()); the engine keeps the last one and builds anew on a
+/// mismatch.
+struct ScanTables {
+  uint64_t gridId = 0;
+  uint64_t revision = 0;
+  size_t rowWords = 0;                                       ///< words per horizontal line
+  size_t colWords = 0;                                       ///< words per vertical line
+  std::vector<uint64_t> rowForward, rowBackward, rowCorner;  ///< line y at y * rowWords
+  std::vector<uint64_t> colForward, colBackward, colCorner;  ///< line x at x * colWords
+  double buildMicros = 0.0;
+  /// Made from this content of grid.
+  bool matches(const Grid& grid) const {
+    return gridId == grid.id() && revision == grid.revision();
+  }
+};
+
+/// Fills out with the scan tables of the grid as it is now; false (out unusable) if stop fired
+/// first (checked every 64 lines).
+bool buildScanTables(const Grid& grid, const StopCondition& stop, ScanTables& out);
+/// The scan tables of the grid as it is now.
+ScanTables buildScanTables(const Grid& grid);
+
 /// Every scan, each into its own slot, spread over the pool when there are many. Checks stop
 /// between batches of scans: once it fired, the stops are incomplete (the caller checks
 /// stop.stopped()).
 std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& origins,
                                ThreadPool* pool, size_t parallelThreshold,
                                const StopCondition& stop = {});
+/// As runScans, reading the stops from tables (made from this grid's current content: the
+/// caller checks tables.matches(grid)). The same stops.
+std::vector<ScanStop> runScans(const Grid& grid, const ScanTables& tables,
+                               const std::vector<ScanOrigin>& origins, ThreadPool* pool,
+                               size_t parallelThreshold, const StopCondition& stop = {});
 
 /// V_h and V_v: the corners where the horizontal (vertical) scans stopped, plus the convex
 /// corners of the path itself (a scan walks past a corner at its origin), sorted, no repeats.

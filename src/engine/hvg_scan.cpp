@@ -3,6 +3,7 @@
 // for the vertical line x); vertex i of the line is bit j = i + 1, so bit j of a strip is the cell
 // just after the vertex and bit j - 1 the cell just before it.
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <string>
 
@@ -161,17 +162,116 @@ std::vector<ScanOrigin> scanOrigins(const PathCrossings& crossings) {
   return out;
 }
 
-std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& origins,
-                               ThreadPool* pool, size_t parallelThreshold,
-                               const StopCondition& stop) {
+namespace {
+
+// The stop words of lines 0 .. lines - 1 of one family (line k between the strips bits(k - 1) and
+// bits(k)); false if stop fired first.
+template <class Bits>
+bool fillLines(size_t lines, size_t words, Bits bits, const StopCondition& stop,
+               std::vector<uint64_t>& forward, std::vector<uint64_t>& backward,
+               std::vector<uint64_t>& corner) {
+  forward.resize(lines * words);
+  backward.resize(lines * words);
+  corner.resize(lines * words);
+  for (size_t k = 0; k < lines; ++k) {
+    if (k % 64 == 0 && stop()) return false;
+    const uint64_t* p = bits(static_cast<int>(k) - 1);
+    const uint64_t* q = bits(static_cast<int>(k));
+    for (size_t w = 0; w < words; ++w) {
+      const LineWord lw = lineWord(p, q, w);
+      forward[k * words + w] = lw.convex | lw.forwardBlocked;
+      backward[k * words + w] = lw.convex | lw.backwardBlocked;
+      corner[k * words + w] = lw.convex;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool buildScanTables(const Grid& grid, const StopCondition& stop, ScanTables& t) {
+  const auto start = std::chrono::steady_clock::now();
+  t.gridId = grid.id();
+  t.revision = grid.revision();
+  t.rowWords = grid.rowWords();
+  t.colWords = grid.columnWords();
+  if (!grid.empty()) {
+    if (!fillLines(
+            static_cast<size_t>(grid.height()) + 1, t.rowWords,
+            [&](int y) { return grid.rowBits(y); }, stop, t.rowForward, t.rowBackward,
+            t.rowCorner) ||
+        !fillLines(
+            static_cast<size_t>(grid.width()) + 1, t.colWords,
+            [&](int x) { return grid.columnBits(x); }, stop, t.colForward, t.colBackward,
+            t.colCorner))
+      return false;
+  }
+  t.buildMicros =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
+
+ScanTables buildScanTables(const Grid& grid) {
+  ScanTables t;
+  buildScanTables(grid, StopCondition{}, t);
+  return t;
+}
+
+namespace {
+
+// The first set bit at or after bit j (forward) or at or before it (backward) of a line's stop
+// bits; skipping bit j itself when `skip`. The map's blocked border stops every scan.
+size_t nextStop(const uint64_t* bits, size_t words, size_t j, bool skip, bool forward) {
+  size_t w = j >> 6;
+  const unsigned b = static_cast<unsigned>(j & 63);
+  const uint64_t self = skip ? ~(uint64_t{1} << b) : ~uint64_t{0};
+  if (forward) {
+    uint64_t m = bits[w] & self & (~uint64_t{0} << b);
+    while (m == 0) {
+      if (++w >= words) throw Error("HVG scan ran off the grid (internal error)");
+      m = bits[w];
+    }
+    return (w << 6) + static_cast<size_t>(__builtin_ctzll(m));
+  }
+  uint64_t m = bits[w] & self & (b == 63 ? ~uint64_t{0} : (uint64_t{2} << b) - 1);
+  while (m == 0) {
+    if (w == 0) throw Error("HVG scan ran off the grid (internal error)");
+    m = bits[--w];
+  }
+  return (w << 6) + 63 - static_cast<size_t>(__builtin_clzll(m));
+}
+
+// One scan read from the tables; the same stop as scanInto.
+void tableScan(const ScanTables& t, const ScanOrigin& o, ScanStop& out) {
+  const bool forward = o.dir == kE || o.dir == kN;
+  const bool horizontal = o.dir == kE || o.dir == kW;
+  const auto line = static_cast<size_t>(horizontal ? o.from.y : o.from.x);
+  const size_t words = horizontal ? t.rowWords : t.colWords;
+  const uint64_t* stops = &(horizontal ? (forward ? t.rowForward : t.rowBackward)
+                                       : (forward ? t.colForward : t.colBackward))[line * words];
+  const uint64_t* corners = &(horizontal ? t.rowCorner : t.colCorner)[line * words];
+  auto corner = [&](size_t b) { return ((corners[b >> 6] >> (b & 63)) & 1U) != 0; };
+  const auto j = static_cast<size_t>(horizontal ? o.from.x : o.from.y) + 1;
+  // A corner at the origin is walked past unless stopAtFrom (never a blocked move there too).
+  const size_t bit = nextStop(stops, words, j, !o.stopAtFrom && corner(j), forward);
+  const auto at = static_cast<int32_t>(bit) - 1;
+  out.at = horizontal ? Vertex{at, o.from.y} : Vertex{o.from.x, at};
+  out.corner = corner(bit) && (bit != j || o.stopAtFrom);
+}
+
+// Every scan into its slot, in batches between checks of the stop condition, spread over the pool
+// when there are many.
+template <class ScanOne>
+std::vector<ScanStop> scanAll(const std::vector<ScanOrigin>& origins, ThreadPool* pool,
+                              size_t parallelThreshold, const StopCondition& stop,
+                              ScanOne scanOne) {
   const size_t n = origins.size();
   std::vector<ScanStop> stops(n);
   auto scan = [&](size_t lo, size_t hi) {
-    for (size_t t = lo; t < hi; ++t)
-      scanInto(grid, origins[t].from, origins[t].dir, origins[t].stopAtFrom, stops[t]);
+    for (size_t t = lo; t < hi; ++t) scanOne(origins[t], stops[t]);
   };
   // Scans between two checks of the stop condition (one batch when it can never fire).
-  constexpr size_t kStopBatch = 16384;
+  constexpr size_t kStopBatch = 2048;
   const size_t batch = stop.never() ? std::max<size_t>(n, 1) : kStopBatch;
   for (size_t lo = 0; lo < n; lo += batch) {
     if (stop()) break;
@@ -184,6 +284,28 @@ std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& 
       scan(lo, hi);
   }
   return stops;
+}
+
+}  // namespace
+
+std::vector<ScanStop> runScans(const Grid& grid, const std::vector<ScanOrigin>& origins,
+                               ThreadPool* pool, size_t parallelThreshold,
+                               const StopCondition& stop) {
+  return scanAll(origins, pool, parallelThreshold, stop, [&](const ScanOrigin& o, ScanStop& s) {
+    scanInto(grid, o.from, o.dir, o.stopAtFrom, s);
+  });
+}
+
+std::vector<ScanStop> runScans(const Grid& grid, const ScanTables& tables,
+                               const std::vector<ScanOrigin>& origins, ThreadPool* pool,
+                               size_t parallelThreshold, const StopCondition& stop) {
+  return scanAll(origins, pool, parallelThreshold, stop, [&](const ScanOrigin& o, ScanStop& s) {
+    const bool axis = o.horizontal ? o.dir == kE || o.dir == kW : o.dir == kN || o.dir == kS;
+    if (!axis || !grid.contains(o.from) || grid.empty())
+      scanInto(grid, o.from, o.dir, o.stopAtFrom, s);  // throws, as without tables
+    else
+      tableScan(tables, o, s);
+  });
 }
 
 CornerFamilies cornerFamilies(const Grid& grid, const std::vector<ScanOrigin>& origins,

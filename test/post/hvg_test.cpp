@@ -20,6 +20,7 @@
 #include "hvg/io/movingai.h"
 #include "hvg/search/astar.h"
 #include "hvg/util/error.h"
+#include "hvg/util/thread_pool.h"
 #include "support/test_support.h"
 
 namespace hvg {
@@ -149,8 +150,12 @@ Path turningPoints(const Path& p) {
 }
 
 bool sameBits(const Point& a, const Point& b) {
-  return std::memcmp(&a.x, &b.x, sizeof(double)) == 0 &&
-         std::memcmp(&a.y, &b.y, sizeof(double)) == 0;
+  auto bits = [](double v) {
+    uint64_t u = 0;
+    std::memcpy(&u, &v, sizeof u);
+    return u;
+  };
+  return bits(a.x) == bits(b.x) && bits(a.y) == bits(b.y);
 }
 
 Vertex randomFreeVertex(const Grid& g, std::mt19937_64& rng) {
@@ -188,6 +193,21 @@ void checkResult(const Grid& g, const Path& input, const HvgResult& r, const std
   EXPECT_GE(r.stats.graphVertices, 2U);
 }
 
+// Points at random on a w x h map (lattice points, or hundredths), not checked for collisions;
+// every `back`-th one followed by the point before it again (repeated crossings).
+Path randomWalk(std::mt19937& rng, int w, int h, int points, bool lattice, int back) {
+  Path path;
+  for (int i = 0; i < points; ++i) {
+    const double x = lattice ? static_cast<double>(rng() % (w + 1))
+                             : static_cast<double>(rng() % (uint64_t{100} * w)) / 100.0;
+    const double y = lattice ? static_cast<double>(rng() % (h + 1))
+                             : static_cast<double>(rng() % (uint64_t{100} * h)) / 100.0;
+    path.push_back({x, y});
+    if (i % back == back / 2) path.push_back(path[path.size() - 2]);
+  }
+  return path;
+}
+
 HvgOptions opts(unsigned threads, size_t threshold = 1024) {
   HvgOptions o;
   o.threads = threads;
@@ -217,6 +237,132 @@ TEST(HvgScan, WordScanMatchesNaiveScanOnRandomGrids) {
     }
   }
   EXPECT_GT(checked, 100000U);
+}
+
+// Scans read from the per-map tables (runScans with ScanTables) stop where scanLine stops alone:
+// from every vertex of small random grids in the four directions, and for the scans of random
+// paths (lattice walks with repeats, non-lattice polylines), on one thread and over a pool.
+TEST(HvgScan, TableScansMatchSingleScans) {
+  std::mt19937 rng(23);
+  ThreadPool pool(3);
+  size_t checked = 0;
+  auto check = [&](const Grid& grid, const std::vector<detail::ScanOrigin>& origins,
+                   const std::string& what) {
+    const detail::ScanTables tables = detail::buildScanTables(grid);
+    ASSERT_TRUE(tables.matches(grid));
+    const std::vector<ScanStop> one = detail::runScans(grid, tables, origins, nullptr, SIZE_MAX);
+    const std::vector<ScanStop> spread = detail::runScans(grid, tables, origins, &pool, 1);
+    ASSERT_EQ(one.size(), origins.size());
+    for (size_t t = 0; t < origins.size(); ++t) {
+      const detail::ScanOrigin& o = origins[t];
+      const ScanStop alone = scanLine(grid, o.from, o.dir, o.stopAtFrom);
+      ASSERT_EQ(one[t].at, alone.at) << what << " scan " << t;
+      ASSERT_EQ(one[t].corner, alone.corner) << what << " scan " << t;
+      ASSERT_EQ(spread[t].at, alone.at) << what << " scan " << t;
+      ASSERT_EQ(spread[t].corner, alone.corner) << what << " scan " << t;
+      ++checked;
+    }
+  };
+  for (int size : {1, 3, 63, 64, 65, 130}) {
+    const Grid grid = test::randomGrid(size, (size * 5) % 71 + 1, 0.3, 40 + size);
+    std::vector<detail::ScanOrigin> all;
+    for (int y = 0; y <= grid.height(); ++y)
+      for (int x = 0; x <= grid.width(); ++x)
+        for (int dir : {kE, kN, kW, kS})
+          for (bool stopAtFrom : {true, false}) {
+            detail::ScanOrigin o;
+            o.from = {x, y};
+            o.dir = dir;
+            o.stopAtFrom = stopAtFrom;
+            o.horizontal = dir == kE || dir == kW;
+            all.push_back(o);
+          }
+    check(grid, all, "grid " + std::to_string(size));
+  }
+  for (int trial = 0; trial < 80; ++trial) {
+    const int w = 3 + static_cast<int>(rng() % 90);
+    const int h = 3 + static_cast<int>(rng() % 90);
+    const Grid grid = test::randomGrid(w, h, 0.05 * (trial % 9), 700 + trial);
+    const Path path = randomWalk(rng, w, h, 30, trial % 3 != 0, 5);
+    check(grid, detail::scanOrigins(detail::pathCrossings(path)), "trial " + std::to_string(trial));
+  }
+  EXPECT_GT(checked, 100000U);
+}
+
+// Two runs agree on everything but the times and the table flags.
+void expectSameRun(const HvgResult& a, const HvgResult& b, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) EXPECT_TRUE(sameBits(a.path[i], b.path[i])) << i;
+  EXPECT_EQ(a.stats.horizontalCorners, b.stats.horizontalCorners);
+  EXPECT_EQ(a.stats.verticalCorners, b.stats.verticalCorners);
+  EXPECT_EQ(a.stats.graphVertices, b.stats.graphVertices);
+  EXPECT_EQ(a.stats.expanded, b.stats.expanded);
+  EXPECT_EQ(a.stats.edgesTested, b.stats.edgesTested);
+}
+
+HvgOptions withoutTables(size_t threshold) {
+  HvgOptions o = opts(1, threshold);
+  o.scanTables = false;
+  return o;
+}
+
+// The same queries, scanned with and without the per-map tables: the same runs. The tables are
+// built once, by the query that makes the scans pay for them, and read by every later one.
+TEST(HvgTables, ResultsDoNotDependOnTheTables) {
+  HvgEngine plain(withoutTables(1));
+  std::mt19937_64 rng(41);
+  size_t fromTables = 0;
+  for (int map = 0; map < 8; ++map) {
+    const Grid g = test::randomGrid(60 + 9 * map, 50 + 7 * map, 0.05 + 0.04 * map, 1700 + map);
+    HvgEngine cached(opts(1 + map % 3, 1));
+    size_t builds = 0;
+    for (int q = 0; q < 12; ++q) {
+      const LatticePath lp = latticeDijkstra(g, randomFreeVertex(g, rng), randomFreeVertex(g, rng));
+      if (lp.size() < 2) continue;
+      const HvgResult r0 = plain.run(g, lp);
+      EXPECT_FALSE(r0.stats.scansFromTables);
+      EXPECT_EQ(r0.stats.tableMicros, 0.0);
+      const HvgResult r = cached.run(g, lp);
+      expectSameRun(r, r0, "map " + std::to_string(map) + " query " + std::to_string(q));
+      builds += r.stats.tableMicros > 0.0 ? 1 : 0;
+      fromTables += r.stats.scansFromTables ? 1 : 0;
+      EXPECT_TRUE(r.stats.scansFromTables || r.stats.tableMicros == 0.0);
+    }
+    EXPECT_LE(builds, 1U) << "map " << map;
+  }
+  EXPECT_GT(fromTables, 60U);
+}
+
+// A grid edited between two runs (in place: the same Grid::id(), a new revision()), and another
+// grid of the same size and revision: every run equals a fresh engine's, so no run reads the
+// tables of another content.
+TEST(HvgTables, EditsAndOtherGridsNeverReadStaleTables) {
+  Grid g = test::randomGrid(90, 70, 0.15, 1801);
+  const Grid other = test::randomGrid(90, 70, 0.3, 1802);
+  HvgEngine cached(opts(2, 1));
+  std::mt19937_64 rng(43);
+  size_t fromTables = 0;
+  for (int round = 0; round < 10; ++round) {
+    for (const Grid* grid : std::vector<const Grid*>{&g, &g, &g, &other, &g}) {
+      const LatticePath lp =
+          latticeDijkstra(*grid, randomFreeVertex(*grid, rng), randomFreeVertex(*grid, rng));
+      if (lp.size() < 2) continue;
+      const HvgResult r = cached.run(*grid, lp);
+      HvgEngine fresh(withoutTables(1));
+      expectSameRun(r, fresh.run(*grid, lp), "round " + std::to_string(round));
+      fromTables += r.stats.scansFromTables ? 1 : 0;
+    }
+    // A wall with a gap across the middle, moved every round, and a few cells flipped.
+    const uint64_t revision = g.revision();
+    const int x = 10 + 7 * round;
+    g.setBlockedRect(x, 0, x + 1, g.height() - 1, true);
+    g.setBlockedRect(x, 20 + 3 * round, x + 1, 24 + 3 * round, false);
+    for (int k = 0; k < 20; ++k)
+      g.setBlocked(static_cast<int>(rng() % 90), static_cast<int>(rng() % 70), rng() % 2 == 0);
+    ASSERT_GT(g.revision(), revision);
+  }
+  EXPECT_GT(fromTables, 20U);
 }
 
 TEST(HvgScan, HandMade) {
@@ -387,14 +533,7 @@ TEST(HvgScan, CrossingsAndFamiliesAreSortedSetsOfTheirInputs) {
     const int w = 20 + static_cast<int>(rng() % 60);
     const int h = 20 + static_cast<int>(rng() % 60);
     const Grid grid = test::randomGrid(w, h, 0.15 + 0.05 * (trial % 5), 100 + trial);
-    Path path;
-    for (int i = 0; i < 40; ++i) {
-      const bool lattice = trial % 3 != 0;
-      const double x = lattice ? static_cast<double>(rng() % (w + 1)) : (rng() % (100 * w)) / 100.0;
-      const double y = lattice ? static_cast<double>(rng() % (h + 1)) : (rng() % (100 * h)) / 100.0;
-      path.push_back({x, y});
-      if (i % 7 == 3) path.push_back(path[path.size() - 2]);  // go back: repeated crossings
-    }
+    const Path path = randomWalk(rng, w, h, 40, trial % 3 != 0, 7);
     const detail::PathCrossings pc = detail::pathCrossings(path);
     for (const auto* family : {&pc.horizontal, &pc.vertical}) {
       std::set<std::pair<int32_t, int64_t>> want;

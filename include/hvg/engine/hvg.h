@@ -14,6 +14,9 @@
 namespace hvg {
 
 class ThreadPool;
+namespace detail {
+struct EngineCache;
+}
 
 /// How an HvgEngine runs.
 struct HvgOptions {
@@ -29,6 +32,10 @@ struct HvgOptions {
   /// Graphs with at least this many vertices skip candidates hidden by nearby blocked cells
   /// (exact: the same path and edges, fewer line-of-sight tests; docs/algorithm.md).
   size_t shadowThreshold = 512;
+  /// Keep per-map scan tables (a few bits per lattice vertex) and read the scans from them once
+  /// the scans made on one content of a grid would have paid for building them (docs/algorithm.md,
+  /// "Scan tables"). Only speed and memory change: the same stops, the same result.
+  bool scanTables = true;
 };
 
 /// What one HVG run did (sizes, times, fallbacks).
@@ -49,7 +56,12 @@ struct HvgStats {
   /// Candidate vertices the expansions looked at (before the cheap filters; the hot loop's
   /// length, docs/algorithm.md "Where the time goes").
   size_t candidates = 0;
-  double scanMicros = 0.0;    ///< crossings, scans and V_HVG
+  /// Building the per-map scan tables in this call (0 when the engine had them for this content
+  /// of the grid: Grid::id() and Grid::revision(); docs/algorithm.md, "Scan tables").
+  double tableMicros = 0.0;
+  /// The scans were read from the per-map scan tables (HvgOptions::scanTables).
+  bool scansFromTables = false;
+  double scanMicros = 0.0;    ///< crossings, scans and V_HVG (the tables' build included)
   double graphMicros = 0.0;   ///< edge candidates and line-of-sight tests (made during A*)
   double searchMicros = 0.0;  ///< the rest of A*
   double totalMicros = 0.0;   ///< the whole run, validation and fallback included
@@ -115,6 +127,7 @@ class HvgEngine {
  private:
   HvgOptions options_;
   std::unique_ptr<ThreadPool> pool_;
+  std::unique_ptr<detail::EngineCache> cache_;  // the last grid's scan tables
 };
 
 /// Where one HVG scan stops.
