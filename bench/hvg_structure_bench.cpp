@@ -25,7 +25,7 @@ namespace d = hvg::detail;
 
 struct Totals {
   size_t queries = 0;
-  double origins = 0, vertices = 0, expanded = 0, candidates = 0, tests = 0, kept = 0,
+  double origins = 0, vertices = 0, expanded = 0, candidates = 0, hidden = 0, tests = 0, kept = 0,
          oracleTests = 0;
   double hvgMicros = 0, scanMicros = 0, graphMicros = 0, searchMicros = 0, oracleMicros = 0;
 };
@@ -93,9 +93,9 @@ int main(int argc, char** argv) {
         csvFile, std::vector<std::string>{"map", "queries", "scan_origins", "vertices", "expanded",
                                           "candidates", "tests", "kept", "oracle_tests", "hvg_us",
                                           "scan_us", "graph_us", "search_us", "oracle_us"});
-  std::printf("%-22s %7s %8s %7s %8s %10s %8s %7s %8s %8s %8s %8s %8s %9s %9s\n", "map", "queries",
-              "origins", "|V|", "expanded", "candidates", "tests", "tests/V", "blocked", "oracle",
-              "hvg us", "scan us", "graph us", "search us", "oracle us");
+  std::printf("%-22s %7s %8s %7s %8s %10s %8s %8s %7s %8s %8s %8s %8s %8s %9s %9s\n", "map",
+              "queries", "origins", "|V|", "expanded", "candidates", "hidden", "tests", "tests/V",
+              "blocked", "oracle", "hvg us", "scan us", "graph us", "search us", "oracle us");
   try {
     for (const std::string& file : maps) {
       const hvg::Grid grid = hvg::readMovingAiMap(file);
@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
         t.vertices += static_cast<double>(r.stats.graphVertices);
         t.expanded += static_cast<double>(r.stats.expanded);
         t.candidates += static_cast<double>(r.stats.candidates);
+        t.hidden += static_cast<double>(r.stats.edgesHidden);
         t.tests += static_cast<double>(r.stats.edgesTested);
         t.kept += static_cast<double>(r.stats.edgesKept);
         t.oracleTests += static_cast<double>(oracle.edgesTested);
@@ -143,12 +144,12 @@ int main(int argc, char** argv) {
       const double n = static_cast<double>(t.queries);
       const std::string name = std::filesystem::path(file).stem().string();
       std::printf(
-          "%-22s %7zu %8.1f %7.1f %8.1f %10.0f %8.0f %7.1f %7.1f%% %8.0f %8.1f %8.1f %8.1f %9.1f "
-          "%9.1f\n",
+          "%-22s %7zu %8.1f %7.1f %8.1f %10.0f %8.0f %8.0f %7.1f %7.1f%% %8.0f %8.1f %8.1f %8.1f "
+          "%9.1f %9.1f\n",
           name.c_str(), t.queries, t.origins / n, t.vertices / n, t.expanded / n, t.candidates / n,
-          t.tests / n, t.tests / t.vertices, 100.0 * (1.0 - t.kept / t.tests), t.oracleTests / n,
-          t.hvgMicros / n, t.scanMicros / n, t.graphMicros / n, t.searchMicros / n,
-          t.oracleMicros / n);
+          t.hidden / n, t.tests / n, t.tests / t.vertices, 100.0 * (1.0 - t.kept / t.tests),
+          t.oracleTests / n, t.hvgMicros / n, t.scanMicros / n, t.graphMicros / n,
+          t.searchMicros / n, t.oracleMicros / n);
       std::fflush(stdout);
       if (csv)
         csv->row(

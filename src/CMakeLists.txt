@@ -23,6 +23,8 @@ set(HVG_SEARCH_SOURCES
     search/theta_star.cpp)
 set(HVG_ENGINE_SOURCES
     engine/hvg.cpp
+    engine/hvg_blockers.cpp
+    engine/hvg_candidates.cpp
     engine/hvg_graph.cpp
     engine/hvg_path.cpp
     engine/hvg_scan.cpp

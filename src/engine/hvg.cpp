@@ -132,6 +132,7 @@ void recordSearch(const detail::GraphSearch& found, HvgStats& stats) {
   stats.edgesTested = found.edgesTested;
   stats.edgesKept = found.edgesKept;
   stats.edgesShadowed = found.shadowed;
+  stats.edgesHidden = found.hidden;
   stats.expanded = found.expanded;
   stats.candidates = found.candidates;
   stats.graphMicros = found.graphMicros;

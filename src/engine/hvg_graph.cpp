@@ -34,10 +34,6 @@ bool tangentAllows(const GraphVertex& v, int p) {
   return v.tangent == 0 || p == 0 || p == v.tangent;
 }
 
-}  // namespace
-
-namespace {
-
 bool visible(const Grid& grid, const GraphVertex& a, const GraphVertex& b) {
   if (a.isLattice && b.isLattice) return lineOfSight(grid, a.lattice, b.lattice);
   return lineOfSight(grid, a.pos, b.pos);
@@ -59,57 +55,6 @@ struct HeapOrder {
 };
 
 enum Decision : uint8_t { kSkip = 0, kBlocked = 1, kVisible = 2 };
-
-constexpr int32_t kBucketSide = 16;
-constexpr int32_t kRegionSide = 128;
-
-// A box of lattice points and what lies in it: graph vertices (a bucket) or buckets (a region).
-template <class Member>
-struct Boxed {
-  Vertex lo, hi;  // the box of the members
-  std::vector<Member> members;
-};
-using Bucket = Boxed<uint32_t>;
-using Region = Boxed<Bucket>;
-
-void grow(Vertex& lo, Vertex& hi, const Vertex& a, const Vertex& b) {
-  lo = {std::min(lo.x, a.x), std::min(lo.y, a.y)};
-  hi = {std::max(hi.x, b.x), std::max(hi.y, b.y)};
-}
-
-// The lattice vertices of V_HVG other than s and g in kBucketSide squares, the buckets in
-// kRegionSide squares.
-std::vector<Region> makeRegions(const std::vector<GraphVertex>& vertices) {
-  struct Keyed {
-    int32_t ry, rx, by, bx;
-    uint32_t vi;
-    bool operator<(const Keyed& o) const {
-      return std::tie(ry, rx, by, bx, vi) < std::tie(o.ry, o.rx, o.by, o.bx, o.vi);
-    }
-  };
-  std::vector<Keyed> keyed;
-  for (size_t i = 2; i < vertices.size(); ++i) {
-    const Vertex& v = vertices[i].lattice;
-    keyed.push_back({v.y / kRegionSide, v.x / kRegionSide, v.y / kBucketSide, v.x / kBucketSide,
-                     static_cast<uint32_t>(i)});
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<Region> regions;
-  for (size_t i = 0; i < keyed.size(); ++i) {
-    const Keyed& k = keyed[i];
-    const Vertex& v = vertices[k.vi].lattice;
-    const bool newRegion = i == 0 || k.ry != keyed[i - 1].ry || k.rx != keyed[i - 1].rx;
-    if (newRegion) regions.push_back({v, v, {}});
-    Region& r = regions.back();
-    if (newRegion || k.by != keyed[i - 1].by || k.bx != keyed[i - 1].bx)
-      r.members.push_back({v, v, {}});
-    Bucket& b = r.members.back();
-    grow(b.lo, b.hi, v, v);
-    grow(r.lo, r.hi, v, v);
-    b.members.push_back(k.vi);
-  }
-  return regions;
-}
 
 GraphVertex endpointVertex(const Point& p) {
   GraphVertex v;
@@ -156,263 +101,411 @@ std::vector<GraphVertex> graphVertices(const Grid& grid, const Point& s, const P
   return vertices;
 }
 
-GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
-                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold,
-                        const StopCondition& stop) {
-  GraphSearch out;
-  const size_t n = vertices.size();
-  if (n < 2) return out;
-  // States: one per vertex, two for an intermediate pinch (one per free wedge).
-  std::vector<uint32_t> base(n + 1);
-  for (size_t i = 0; i < n; ++i) base[i + 1] = base[i] + (vertices[i].pinchMask ? 2U : 1U);
-  const size_t states = base[n];
-  std::vector<uint32_t> stateVertex(states);
-  for (size_t i = 0; i < n; ++i)
-    for (uint32_t s = base[i]; s < base[i + 1]; ++s) stateVertex[s] = static_cast<uint32_t>(i);
+namespace {
 
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> gval(states, inf);
-  std::vector<double> h(n);
-  for (size_t i = 0; i < n; ++i) {
-    const double dx = vertices[1].pos.x - vertices[i].pos.x;
-    const double dy = vertices[1].pos.y - vertices[i].pos.y;
-    h[i] = std::sqrt(dx * dx + dy * dy);
-  }
-  std::vector<uint32_t> parent(states, std::numeric_limits<uint32_t>::max());
-  std::vector<uint8_t> closed(states, 0);
-  // Positions and rules as flat arrays: the candidate loop below is the engine's hot spot.
-  std::vector<double> px(n);
-  std::vector<double> py(n);
-  for (size_t i = 0; i < n; ++i) {
-    px[i] = vertices[i].pos.x;
-    py[i] = vertices[i].pos.y;
-  }
-  auto fullyClosed = [&](uint32_t vi) {
-    for (uint32_t st = base[vi]; st < base[vi + 1]; ++st)
-      if (!closed[st]) return false;
-    return true;
+// One A* search over the visibility graph on V_HVG (searchGraph). Its steps: popNext (the next
+// open state, closed), then for the state: candidates (the goal, then the buckets of the
+// candidate structure nearest first, each skipped whole where no member can matter), the cheap
+// filters of each candidate (tangent and wedge rules, closed, no improvement, the bound), the
+// blocked boxes that hide it, the line-of-sight test, and the relaxations.
+class Search {
+ public:
+  Search(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound, ThreadPool* pool,
+         size_t parallelThreshold, size_t shadowThreshold);
+  GraphSearch run(const StopCondition& stop);
+
+ private:
+  // The expanded state and what its candidates are measured against.
+  struct Expansion {
+    const GraphVertex* u = nullptr;
+    uint32_t state = 0;
+    uint32_t vertex = 0;
+    int wedge = -1;  // the free wedge of a pinch state, else -1
+    double g = 0.0;
+    double limit = 0.0;        // no candidate with f above it (the bound or g(goal))
+    bool limitStrict = false;  // nor equal to it (it is g(goal))
+    double margin = 0.0;       // far above the rounding of any g, h or distance of the search
+    bool shadowed = false;     // table_ holds the shadows of the cells around u
   };
-  // Candidate vertices in increasing index order; fully closed ones are dropped now and then.
-  std::vector<uint32_t> alive;
-  alive.reserve(n);
-  for (size_t i = 1; i < n; ++i) alive.push_back(static_cast<uint32_t>(i));
-  size_t closedSinceCompaction = 0;
-  // Large graphs: the lattice vertices (other than s and g) in square buckets, and the shadows
-  // around each expanded vertex, so that buckets hidden behind nearby blocked cells are not even
-  // iterated (docs/algorithm.md, "Shadows and buckets").
-  bool useShadows = n >= shadowThreshold;
-  // Shadows cost about as much per expansion as a hundred candidates; where they hide few
-  // (open maps) they are switched off after a trial. The choice depends on the input only.
-  constexpr size_t kTrialExpansions = 16;
-  constexpr size_t kMinSavedPerExpansion = 64;
-  size_t shadowExpansions = 0;
-  size_t shadowSaved = 0;
-  size_t closedVertices = 1;  // s
-  ShadowTable shadows;
-  std::vector<Region> regions = useShadows ? makeRegions(vertices) : std::vector<Region>{};
-  std::vector<uint32_t> chosen;
-  if (useShadows) chosen.reserve(n);
-
-  std::priority_queue<HeapEntry, std::vector<HeapEntry>, HeapOrder> open;
-  const uint32_t startState = base[0];
-  const uint32_t goalState = base[1];
-  gval[startState] = 0.0;
-  open.push({h[0], 0.0, startState});
-
-  // Line-of-sight tests of one expansion go to the pool when there are at least parallelTests
-  // of them: smaller fan-outs lost to one thread on 2 cores (docs/concurrency.md).
-  const bool parallel = pool && pool->size() > 1;
-  const size_t workers = parallel ? size_t{4} * pool->size() : 1;
-  const size_t parallelTests = std::max<size_t>(1, parallelThreshold * 4);
-  // The tests of one expansion, in candidate order.
+  // A candidate that passed the cheap filters, in the order they were found.
   struct Test {
     double g;         // g(u) + |uv|
     uint32_t vertex;  // v
     uint32_t state;   // v's state (its wedge for a pinch)
     uint8_t decision;
   };
-  std::vector<Test> tests;
-  tests.reserve(n);
-  constexpr int64_t kR = ShadowTable::kRadius;
 
-  double graphMicros = 0.0;
-  const auto searchStart = Clock::now();
-  while (!open.empty()) {
+  bool popNext(HeapEntry& top, const StopCondition& stop);
+  void close(uint32_t state);
+  void expand(const HeapEntry& top);
+  void candidates(const Expansion& e);
+  bool boxUseless(const Expansion& e, const CandidateBuckets::Box& b, int tangent,
+                  double& d2) const;
+  bool boxHidden(const Expansion& e, const CandidateBuckets::Box& b) const;
+  bool boxInShadow(const Expansion& e, const CandidateBuckets::Box& b) const;
+  void endShadowTrial();
+  void visitBucket(const Expansion& e, CandidateBuckets::Bucket& b);
+  void consider(const Expansion& e, uint32_t vi);
+  bool hidden(const Expansion& e, const Vertex& v) const;
+  uint8_t testNow(const Expansion& e, uint32_t vi);
+  void testDeferred(const Expansion& e);
+  void relax(const Expansion& e);
+  GraphSearch result();
+
+  const Grid& grid_;
+  const std::vector<GraphVertex>& vertices_;
+  const double bound_;
+  ThreadPool* const pool_;
+  const size_t deferAfter_;     // tests an expansion makes at once; later ones may go to the pool
+  std::vector<uint32_t> base_;  // states of vertex i: base_[i] .. base_[i + 1] - 1
+  std::vector<uint32_t> stateVertex_;
+  std::vector<double> g_;
+  std::vector<double> h_;
+  std::vector<double> px_;
+  std::vector<double> py_;
+  std::vector<uint32_t> parent_;
+  std::vector<uint8_t> closed_;
+  std::priority_queue<HeapEntry, std::vector<HeapEntry>, HeapOrder> open_;
+  CandidateBuckets buckets_;
+  std::vector<std::pair<double, uint32_t>> order_;  // this expansion's buckets by distance
+  std::vector<BoxShadow> shadows_;                  // this expansion's blocked boxes
+  ShadowTable table_;  // the shadows of the cells around u (large graphs)
+  bool useTable_ = false;
+  size_t tableExpansions_ = 0;  // expansions with the table, and the candidates it hid
+  size_t tableSaved_ = 0;
+  std::vector<Test> tests_;  // this expansion's tests
+  size_t immediate_ = 0;     // of them, made at once
+  double graphMicros_ = 0.0;
+  GraphSearch out_;
+};
+
+constexpr uint32_t kNoParent = std::numeric_limits<uint32_t>::max();
+constexpr size_t kMaxShadows = 32;  // per expansion: checking more costs more than it saves
+
+Search::Search(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
+               ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold)
+    : grid_(grid),
+      vertices_(vertices),
+      bound_(bound),
+      pool_(pool && pool->size() > 1 ? pool : nullptr),
+      deferAfter_(std::max<size_t>(1, parallelThreshold * 4)),
+      buckets_(vertices),
+      useTable_(vertices.size() >= shadowThreshold) {
+  const size_t n = vertices.size();
+  // States: one per vertex, two for an intermediate pinch (one per free wedge).
+  base_.assign(n + 1, 0);
+  for (size_t i = 0; i < n; ++i) base_[i + 1] = base_[i] + (vertices[i].pinchMask ? 2U : 1U);
+  stateVertex_.resize(base_[n]);
+  for (size_t i = 0; i < n; ++i)
+    for (uint32_t s = base_[i]; s < base_[i + 1]; ++s) stateVertex_[s] = static_cast<uint32_t>(i);
+  g_.assign(base_[n], std::numeric_limits<double>::infinity());
+  parent_.assign(base_[n], kNoParent);
+  closed_.assign(base_[n], 0);
+  h_.resize(n);
+  px_.resize(n);
+  py_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    px_[i] = vertices[i].pos.x;
+    py_[i] = vertices[i].pos.y;
+    const double dx = vertices[1].pos.x - px_[i];
+    const double dy = vertices[1].pos.y - py_[i];
+    h_[i] = std::sqrt(dx * dx + dy * dy);
+  }
+  g_[base_[0]] = 0.0;
+  open_.push({h_[0], 0.0, base_[0]});
+}
+
+GraphSearch Search::run(const StopCondition& stop) {
+  const auto start = Clock::now();
+  HeapEntry top{};
+  while (popNext(top, stop)) {
+    ++out_.expanded;
+    expand(top);
+  }
+  out_.graphMicros = graphMicros_;
+  out_.searchMicros = std::max(0.0, micros(start, Clock::now()) - graphMicros_);
+  return result();
+}
+
+// The next open state (closed now); false when the open list is empty, the goal is reached or
+// the stop condition fired.
+bool Search::popNext(HeapEntry& top, const StopCondition& stop) {
+  while (!open_.empty()) {
     if (stop.poll(4)) {
-      out.stopped = true;
-      break;
+      out_.stopped = true;
+      return false;
     }
-    const HeapEntry top = open.top();
-    open.pop();
-    if (closed[top.state] || top.g != gval[top.state]) continue;
-    closed[top.state] = 1;
-    if (stateVertex[top.state] != 0 && fullyClosed(stateVertex[top.state])) ++closedVertices;
-    if (top.state == goalState) break;
-    ++out.expanded;
-    const uint32_t uState = top.state;
-    const size_t ui = stateVertex[uState];
-    const GraphVertex& u = vertices[ui];
-    const int uWedge = u.pinchMask ? static_cast<int>(uState - base[ui]) : -1;
-    const double gu = top.g;
-    const double ux = u.pos.x;
-    const double uy = u.pos.y;
-    const double goalG = gval[goalState];
-    const double limit = std::min(bound, goalG);
-    const bool limitStrict = goalG <= bound;  // equal to the goal's g cannot improve it
-    // Far above the rounding of any g, h or |uv| of this search (all at most about the bound).
-    const double margin = 1e-9 * (bound + 1.0);
-    const auto t0 = Clock::now();
+    top = open_.top();
+    open_.pop();
+    if (closed_[top.state] || top.g != g_[top.state]) continue;
+    close(top.state);
+    return top.state != base_[1];
+  }
+  return false;
+}
 
-    const bool inShadow = useShadows && u.isLattice;
-    const std::vector<uint32_t>* candidates = &alive;
-    if (inShadow) {
-      shadows.compute(grid, u.lattice);
-      chosen.clear();
-      if (!fullyClosed(1)) chosen.push_back(1);
-      // A box is skipped when all of it is at Chebyshev distance >= kRadius and hidden.
-      auto hidden = [&](const Vertex& lo, const Vertex& hi) {
-        const int64_t x0 = lo.x - u.lattice.x;
-        const int64_t y0 = lo.y - u.lattice.y;
-        const int64_t x1 = hi.x - u.lattice.x;
-        const int64_t y1 = hi.y - u.lattice.y;
-        return std::max(std::max(x0, -x1), std::max(y0, -y1)) >= kR &&
-               shadows.coversBox(x0, y0, x1, y1);
-      };
-      for (size_t ri = 0; ri < regions.size();) {
-        Region& region = regions[ri];
-        if (!hidden(region.lo, region.hi)) {
-          std::vector<Bucket>& bs = region.members;
-          for (size_t bi = 0; bi < bs.size();) {
-            Bucket& bk = bs[bi];
-            if (!hidden(bk.lo, bk.hi))
-              for (size_t k = 0; k < bk.members.size();) {
-                if (fullyClosed(bk.members[k])) {
-                  bk.members[k] = bk.members.back();
-                  bk.members.pop_back();
-                } else {
-                  chosen.push_back(bk.members[k++]);
-                }
-              }
-            if (bk.members.empty()) {
-              if (&bk != &bs.back()) bk = std::move(bs.back());
-              bs.pop_back();
-            } else {
-              ++bi;
-            }
-          }
-        }
-        if (region.members.empty()) {
-          if (&region != &regions.back()) region = std::move(regions.back());
-          regions.pop_back();
-        } else {
-          ++ri;
-        }
-      }
-      candidates = &chosen;
-      ++shadowExpansions;
-      shadowSaved += n - closedVertices - chosen.size();
-    } else if (++closedSinceCompaction * 8 > alive.size()) {
-      alive.erase(std::remove_if(alive.begin(), alive.end(), fullyClosed), alive.end());
-      closedSinceCompaction = 0;
-    }
-    const std::vector<uint32_t>& cand = *candidates;
-    const size_t m = cand.size();
-    out.candidates += m;
+void Search::close(uint32_t state) {
+  closed_[state] = 1;
+  const uint32_t vi = stateVertex_[state];
+  if (vi < 2) return;
+  for (uint32_t s = base_[vi]; s < base_[vi + 1]; ++s)
+    if (!closed_[s]) return;
+  buckets_.remove(vi);
+}
 
-    // Filter every candidate edge of u (tangent, wedge, bounds, shadows) on this thread: cheap,
-    // and it leaves the line-of-sight tests, in candidate order.
-    tests.clear();
-    size_t hidden = 0;
-    {
-      // Local copies: the compiler cannot keep vector members in registers across the stores.
-      const uint32_t* const candAt = cand.data();
-      const double* const pxAt = px.data();
-      const double* const pyAt = py.data();
-      const double* const hAt = h.data();
-      const double* const gAt = gval.data();
-      const uint8_t* const closedAt = closed.data();
-      const uint32_t* const baseAt = base.data();
-      const GraphVertex* const vAt = vertices.data();
-      for (size_t k = 0; k < m; ++k) {
-        const size_t vi = candAt[k];
-        if (vi == ui) continue;
-        const double dx = pxAt[vi] - ux;
-        const double dy = pyAt[vi] - uy;
-        const int p = sign(dx) * sign(dy);
-        const GraphVertex& v = vAt[vi];
-        if (!tangentAllows(u, p) || !tangentAllows(v, p)) continue;
-        if (uWedge >= 0 && pinchWedge(u.pinchMask, dx, dy) != uWedge) continue;
-        uint32_t vState = baseAt[vi];
-        if (v.pinchMask) {
-          const int w = pinchWedge(v.pinchMask, -dx, -dy);
-          if (w < 0) continue;
-          vState += static_cast<uint32_t>(w);
-        }
-        if (closedAt[vState]) continue;
-        // Without the square root: |uv| is well beyond the slack left below g(v) and the
-        // limit, so the exact test below would skip it too (the margin covers any rounding).
-        const double d2 = dx * dx + dy * dy;
-        const double slack = std::min(gAt[vState], limit - hAt[vi]) - gu + margin;
-        if (slack <= 0.0 || d2 > slack * slack) continue;
-        const double ng = gu + std::sqrt(d2);
-        const double f = ng + hAt[vi];
-        if (ng >= gAt[vState] || f > limit || (limitStrict && f >= limit)) continue;
-        if (inShadow && v.isLattice) {
-          const int64_t ix = v.lattice.x - u.lattice.x;
-          const int64_t iy = v.lattice.y - u.lattice.y;
-          if (std::max(std::abs(ix), std::abs(iy)) >= kR && shadows.covers(ix, iy)) {
-            ++hidden;
-            continue;
-          }
-        }
-        tests.push_back({ng, static_cast<uint32_t>(vi), vState, kSkip});
-      }
+void Search::expand(const HeapEntry& top) {
+  Expansion e;
+  e.state = top.state;
+  e.vertex = stateVertex_[top.state];
+  e.u = &vertices_[e.vertex];
+  e.wedge = e.u->pinchMask ? static_cast<int>(top.state - base_[e.vertex]) : -1;
+  e.g = top.g;
+  const double goalG = g_[base_[1]];
+  e.limit = std::min(bound_, goalG);
+  e.limitStrict = goalG <= bound_;  // equal to the goal's g cannot improve it
+  e.margin = 1e-9 * (bound_ + 1.0);
+  const auto t0 = Clock::now();
+  tests_.clear();
+  shadows_.clear();
+  immediate_ = 0;
+  e.shadowed = useTable_ && e.u->isLattice;
+  if (e.shadowed) table_.compute(grid_, e.u->lattice);
+  candidates(e);
+  testDeferred(e);
+  if (e.shadowed) endShadowTrial();
+  out_.edgesTested += tests_.size();
+  graphMicros_ += micros(t0, Clock::now());
+  relax(e);
+}
+
+// The goal, then the buckets that can hold a useful candidate, nearest first: the tests of near
+// candidates find the blocked boxes that hide the far ones.
+void Search::candidates(const Expansion& e) {
+  if (!closed_[base_[1]]) {
+    ++out_.candidates;
+    consider(e, 1);
+  }
+  order_.clear();
+  std::vector<CandidateBuckets::Bucket>& buckets = buckets_.buckets();
+  double d2 = 0.0;
+  for (const CandidateBuckets::Region& r : buckets_.regions()) {
+    if (r.live == 0 || boxUseless(e, r.box, r.tangent, d2)) continue;
+    if (boxInShadow(e, r.box)) {
+      out_.shadowed += r.live;
+      tableSaved_ += r.live;
+      continue;
     }
-    // The tests: each writes its own slot. Spread over the pool only when there are enough of
-    // them to pay for waking a worker (a rule on the input, not on the thread count).
-    const size_t t = tests.size();
-    auto test = [&](size_t lo, size_t hi) {
-      for (size_t i = lo; i < hi; ++i)
-        tests[i].decision = visible(grid, u, vertices[tests[i].vertex]) ? kVisible : kBlocked;
-    };
-    if (parallel && t >= parallelTests)
-      pool->parallelFor(0, t, (t + workers - 1) / workers, test);
+    for (uint32_t bi = r.begin; bi < r.end; ++bi) {
+      const CandidateBuckets::Bucket& b = buckets[bi];
+      if (b.live == 0 || boxUseless(e, b.box, r.tangent, d2)) continue;
+      // No member can improve: g(u) + |u box| >= every open member's g.
+      if (e.g + std::sqrt(d2) >= b.maxG + e.margin) continue;
+      if (boxInShadow(e, b.box)) {
+        out_.shadowed += b.live;
+        tableSaved_ += b.live;
+        continue;
+      }
+      order_.emplace_back(d2, bi);
+    }
+  }
+  std::sort(order_.begin(), order_.end());
+  for (const auto& [dist2, bi] : order_) {
+    CandidateBuckets::Bucket& b = buckets[bi];
+    if (boxHidden(e, b.box))
+      out_.hidden += b.live;
     else
-      test(0, t);
-    out.edgesTested += t;
-    graphMicros += micros(t0, Clock::now());
-    if (inShadow) {
-      shadowSaved += hidden;
-      out.shadowed += hidden;
-      if (shadowExpansions == kTrialExpansions &&
-          shadowSaved < kMinSavedPerExpansion * kTrialExpansions) {
-        useShadows = false;
-        alive.erase(std::remove_if(alive.begin(), alive.end(), fullyClosed), alive.end());
-      }
-    }
+      visitBucket(e, b);
+  }
+}
 
-    for (const Test& e : tests) {
-      if (e.decision != kVisible) continue;
-      ++out.edgesKept;
-      if (e.g < gval[e.state]) {
-        gval[e.state] = e.g;
-        parent[e.state] = uState;
-        open.push({e.g + h[e.vertex], e.g, e.state});
-      }
+// The box lies at Chebyshev distance >= ShadowTable::kRadius from u, and the shadows of the cells
+// around u cover every direction to it.
+bool Search::boxInShadow(const Expansion& e, const CandidateBuckets::Box& b) const {
+  if (!e.shadowed) return false;
+  const Vertex& u = e.u->lattice;
+  const int64_t x0 = int64_t{b.lo.x} - u.x;
+  const int64_t y0 = int64_t{b.lo.y} - u.y;
+  const int64_t x1 = int64_t{b.hi.x} - u.x;
+  const int64_t y1 = int64_t{b.hi.y} - u.y;
+  return std::max(std::max(x0, -x1), std::max(y0, -y1)) >= ShadowTable::kRadius &&
+         table_.coversBox(x0, y0, x1, y1);
+}
+
+// The table costs about as much per expansion as a hundred candidates; where it hides few (open
+// maps) it is switched off after a trial. The choice depends on the input only.
+void Search::endShadowTrial() {
+  constexpr size_t kTrialExpansions = 16;
+  constexpr size_t kMinSavedPerExpansion = 64;
+  if (++tableExpansions_ == kTrialExpansions &&
+      tableSaved_ < kMinSavedPerExpansion * kTrialExpansions)
+    useTable_ = false;
+}
+
+// No member of the box (whose members have the tangent rule `tangent`) can pass the bound or the
+// tangent rules; d2: the squared distance from u to the box.
+bool Search::boxUseless(const Expansion& e, const CandidateBuckets::Box& b, int tangent,
+                        double& d2) const {
+  const double ux = e.u->pos.x;
+  const double uy = e.u->pos.y;
+  const double dx = std::max({b.lo.x - ux, 0.0, ux - b.hi.x});
+  const double dy = std::max({b.lo.y - uy, 0.0, uy - b.hi.y});
+  d2 = dx * dx + dy * dy;
+  // f of a member is at least g(u) + |u box| + |box g|.
+  const double slack = e.limit + e.margin - e.g - b.toGoal;
+  if (slack < 0.0 || d2 > slack * slack) return true;
+  // The sign of dx * dy of every direction from u to the box, when it is one (0: mixed).
+  int p = 0;
+  if ((b.lo.x > ux && b.lo.y > uy) || (b.hi.x < ux && b.hi.y < uy)) p = 1;
+  if ((b.lo.x > ux && b.hi.y < uy) || (b.hi.x < ux && b.lo.y > uy)) p = -1;
+  return p != 0 && (p == -e.u->tangent || p == -tangent);
+}
+
+bool Search::boxHidden(const Expansion& e, const CandidateBuckets::Box& b) const {
+  if (shadows_.empty() || !e.u->isLattice) return false;
+  const Vertex& u = e.u->lattice;
+  for (const BoxShadow& s : shadows_)
+    if (s.hidesBox(int64_t{b.lo.x} - u.x, int64_t{b.lo.y} - u.y, int64_t{b.hi.x} - u.x,
+                   int64_t{b.hi.y} - u.y))
+      return true;
+  return false;
+}
+
+void Search::visitBucket(const Expansion& e, CandidateBuckets::Bucket& b) {
+  const std::vector<uint32_t>& members = buckets_.members();
+  double maxG = 0.0;
+  for (uint32_t k = b.begin; k < b.begin + b.live; ++k) {
+    const uint32_t vi = members[k];
+    ++out_.candidates;
+    consider(e, vi);
+    for (uint32_t s = base_[vi]; s < base_[vi + 1]; ++s) maxG = std::max(maxG, g_[s]);
+  }
+  b.maxG = maxG;  // g values only fall: it stays an upper bound
+}
+
+// The cheap filters, in the order and with the arithmetic that decide exactly which edges the
+// search relaxes; a candidate that passes them is hidden, tested now, or deferred.
+void Search::consider(const Expansion& e, uint32_t vi) {
+  if (vi == e.vertex) return;
+  const GraphVertex& u = *e.u;
+  const GraphVertex& v = vertices_[vi];
+  const double dx = px_[vi] - u.pos.x;
+  const double dy = py_[vi] - u.pos.y;
+  const int p = sign(dx) * sign(dy);
+  if (!tangentAllows(u, p) || !tangentAllows(v, p)) return;
+  if (e.wedge >= 0 && pinchWedge(u.pinchMask, dx, dy) != e.wedge) return;
+  uint32_t vState = base_[vi];
+  if (v.pinchMask) {
+    const int w = pinchWedge(v.pinchMask, -dx, -dy);
+    if (w < 0) return;
+    vState += static_cast<uint32_t>(w);
+  }
+  if (closed_[vState]) return;
+  // Without the square root: |uv| is well beyond the slack left below g(v) and the limit, so
+  // the exact test below would skip it too (the margin covers any rounding).
+  const double d2 = dx * dx + dy * dy;
+  const double slack = std::min(g_[vState], e.limit - h_[vi]) - e.g + e.margin;
+  if (slack <= 0.0 || d2 > slack * slack) return;
+  const double ng = e.g + std::sqrt(d2);
+  const double f = ng + h_[vi];
+  if (ng >= g_[vState] || f > e.limit || (e.limitStrict && f >= e.limit)) return;
+  if (e.shadowed && v.isLattice) {
+    const int64_t ix = int64_t{v.lattice.x} - u.lattice.x;
+    const int64_t iy = int64_t{v.lattice.y} - u.lattice.y;
+    if (std::max(std::abs(ix), std::abs(iy)) >= ShadowTable::kRadius && table_.covers(ix, iy)) {
+      ++out_.shadowed;
+      ++tableSaved_;
+      return;
     }
   }
-  out.graphMicros = graphMicros;
-  out.searchMicros = std::max(0.0, micros(searchStart, Clock::now()) - graphMicros);
-
-  // Stopped early, a path to g already relaxed is kept: each of its edges was tested.
-  if (!closed[goalState] && !(out.stopped && gval[goalState] < inf)) return out;
-  out.found = true;
-  for (uint32_t s = goalState; s != std::numeric_limits<uint32_t>::max(); s = parent[s]) {
-    out.vertexPath.push_back(stateVertex[s]);
-    if (s == startState) break;
+  if (u.isLattice && v.isLattice && hidden(e, v.lattice)) {
+    ++out_.hidden;
+    return;
   }
-  std::reverse(out.vertexPath.begin(), out.vertexPath.end());
-  return out;
+  tests_.push_back({ng, vi, vState, kSkip});
+  if (immediate_ < deferAfter_) {
+    ++immediate_;
+    tests_.back().decision = testNow(e, vi);
+  }
+}
+
+bool Search::hidden(const Expansion& e, const Vertex& v) const {
+  const int64_t dx = int64_t{v.x} - e.u->lattice.x;
+  const int64_t dy = int64_t{v.y} - e.u->lattice.y;
+  for (const BoxShadow& s : shadows_)
+    if (s.hides(dx, dy)) return true;
+  return false;
+}
+
+// A test of this expansion; a blocked cell it finds becomes a blocked box whose shadow hides the
+// candidates behind it from u (grown across the direction it is seen in, to hide more).
+uint8_t Search::testNow(const Expansion& e, uint32_t vi) {
+  const GraphVertex& u = *e.u;
+  const GraphVertex& v = vertices_[vi];
+  if (!u.isLattice || !v.isLattice) return visible(grid_, u, v) ? kVisible : kBlocked;
+  Vertex cell{std::numeric_limits<int32_t>::min(), 0};
+  if (lineOfSight(grid_, u.lattice, v.lattice, &cell)) return kVisible;
+  if (cell.x != std::numeric_limits<int32_t>::min() && shadows_.size() < kMaxShadows) {
+    const int64_t cx = 2 * int64_t{cell.x} + 1 - 2 * int64_t{u.lattice.x};
+    const int64_t cy = 2 * int64_t{cell.y} + 1 - 2 * int64_t{u.lattice.y};
+    const BlockedBox box = growBlockedBox(grid_, cell, std::abs(cy) >= std::abs(cx));
+    BoxShadow shadow;
+    if (shadow.make(box, u.lattice)) shadows_.push_back(shadow);
+  }
+  return kBlocked;
+}
+
+// The tests beyond the first deferAfter_ of an expansion, each into its own slot: spread over the
+// pool when there are that many again (a rule on the input, never the thread count).
+void Search::testDeferred(const Expansion& e) {
+  if (immediate_ == tests_.size()) return;
+  const size_t first = immediate_;
+  auto test = [&](size_t lo, size_t hi) {
+    for (size_t i = lo; i < hi; ++i)
+      tests_[i].decision = visible(grid_, *e.u, vertices_[tests_[i].vertex]) ? kVisible : kBlocked;
+  };
+  const size_t t = tests_.size() - first;
+  if (pool_ && t >= deferAfter_) {
+    const size_t workers = size_t{4} * pool_->size();
+    pool_->parallelFor(first, tests_.size(), (t + workers - 1) / workers, test);
+  } else {
+    test(first, tests_.size());
+  }
+}
+
+void Search::relax(const Expansion& e) {
+  for (const Test& t : tests_) {
+    if (t.decision != kVisible) continue;
+    ++out_.edgesKept;
+    if (t.g < g_[t.state]) {
+      g_[t.state] = t.g;
+      parent_[t.state] = e.state;
+      open_.push({t.g + h_[t.vertex], t.g, t.state});
+    }
+  }
+}
+
+// Stopped early, a path to g already relaxed is kept: each of its edges was tested.
+GraphSearch Search::result() {
+  const uint32_t goal = base_[1];
+  if (!closed_[goal] && !(out_.stopped && g_[goal] < std::numeric_limits<double>::infinity()))
+    return out_;
+  out_.found = true;
+  for (uint32_t s = goal; s != kNoParent; s = parent_[s]) {
+    out_.vertexPath.push_back(stateVertex_[s]);
+    if (s == base_[0]) break;
+  }
+  std::reverse(out_.vertexPath.begin(), out_.vertexPath.end());
+  return out_;
+}
+
+}  // namespace
+
+GraphSearch searchGraph(const Grid& grid, const std::vector<GraphVertex>& vertices, double bound,
+                        ThreadPool* pool, size_t parallelThreshold, size_t shadowThreshold,
+                        const StopCondition& stop) {
+  if (vertices.size() < 2) return {};
+  Search search(grid, vertices, bound, pool, parallelThreshold, shadowThreshold);
+  return search.run(stop);
 }
 
 std::vector<std::pair<size_t, size_t>> allEdges(const Grid& grid,

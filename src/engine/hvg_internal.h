@@ -167,12 +167,96 @@ class ShadowTable {
   std::vector<uint64_t> covered_;
 };
 
+/// A box of blocked map cells: the closed square [x0, x1] x [y0, y1] of the plane (lattice
+/// coordinates of its corners, x0 < x1, y0 < y1), every cell in it blocked.
+struct BlockedBox {
+  int32_t x0 = 0;
+  int32_t y0 = 0;
+  int32_t x1 = 0;
+  int32_t y1 = 0;
+};
+
+/// A blocked map cell grown into a box of blocked map cells: the run of blocked cells through it
+/// along its row (its column when !alongRows), then the rows (columns) beside it for as long as
+/// that run stays blocked; at most kMaxGrow cells each way.
+BlockedBox growBlockedBox(const Grid& grid, const Vertex& cell, bool alongRows);
+
+/// What a blocked box hides from a lattice vertex u outside it: the points v such that the
+/// direction from u to v lies strictly inside the box's angular extent (between its two extreme
+/// corners) and v lies strictly beyond the chord joining those corners. The open segment uv then
+/// meets the open box, so checkSegment rejects it (docs/algorithm.md, "Blocked boxes").
+class BoxShadow {
+ public:
+  /// The shadow of box b seen from u; false (and no shadow) if u lies in the closed box.
+  bool make(const BlockedBox& b, const Vertex& u);
+  /// The point u + (dx, dy) is hidden.
+  bool hides(int64_t dx, int64_t dy) const {
+    return cross(e1x_, e1y_, dx, dy) > 0 && cross(dx, dy, e2x_, e2y_) > 0 &&
+           a_ * dx + b_ * dy + c_ < 0;
+  }
+  /// Every point of the box [x0, x1] x [y0, y1] (relative to u) is hidden.
+  bool hidesBox(int64_t x0, int64_t y0, int64_t x1, int64_t y1) const {
+    return hides(x0, y0) && hides(x1, y0) && hides(x0, y1) && hides(x1, y1);
+  }
+
+ private:
+  static int64_t cross(int64_t ax, int64_t ay, int64_t bx, int64_t by) { return ax * by - ay * bx; }
+  int64_t e1x_ = 0, e1y_ = 0, e2x_ = 0, e2y_ = 0;  // extreme corners, counterclockwise, from u
+  int64_t a_ = 0, b_ = 0, c_ = 0;                  // beyond the chord: a x + b y + c < 0
+};
+
+/// The lattice vertices of a graph (all but s and g) in square buckets, the buckets in square
+/// regions, each with the box of its members and a lower bound of their distance to g: the
+/// structure an expansion walks instead of the open set. Vertices of the three tangent rules
+/// (GraphVertex::tangent) are kept in separate regions, so that a box the rule forbids from u is
+/// skipped whole. A vertex leaves its bucket once every state of it is closed.
+class CandidateBuckets {
+ public:
+  static constexpr int32_t kBucketSide = 16;  ///< lattice units
+  static constexpr int32_t kRegionSide = 128;
+  /// The box of some vertices and its distance to g (at most any member's).
+  struct Box {
+    Vertex lo;
+    Vertex hi;
+    double toGoal = 0.0;
+  };
+  struct Bucket {
+    Box box;
+    /// At least the g value of every open state of a member (infinity until first visited).
+    double maxG = 0.0;
+    uint32_t begin = 0;  ///< members[begin, begin + live) are the open members
+    uint32_t live = 0;
+    uint32_t region = 0;
+  };
+  struct Region {
+    Box box;
+    uint32_t begin = 0;  ///< buckets[begin, end)
+    uint32_t end = 0;
+    uint32_t live = 0;   ///< open members of its buckets
+    int8_t tangent = 0;  ///< the tangent rule of every member
+  };
+  explicit CandidateBuckets(const std::vector<GraphVertex>& vertices);
+  /// Vertex vi (a lattice vertex other than s and g) has no open state left.
+  void remove(uint32_t vi);
+  const std::vector<Region>& regions() const { return regions_; }
+  std::vector<Bucket>& buckets() { return buckets_; }
+  const std::vector<uint32_t>& members() const { return members_; }
+
+ private:
+  std::vector<Region> regions_;
+  std::vector<Bucket> buckets_;
+  std::vector<uint32_t> members_;
+  std::vector<uint32_t> bucketOf_;  // per vertex
+  std::vector<uint32_t> slotOf_;    // per vertex: its place in members_
+};
+
 struct GraphSearch {
   bool found = false;
   std::vector<size_t> vertexPath;  ///< indices into the vertices, s to g
   size_t edgesTested = 0;
   size_t edgesKept = 0;
   size_t shadowed = 0;    ///< candidates rejected by the shadows, without a line-of-sight test
+  size_t hidden = 0;      ///< candidates hidden by a blocked box an earlier test found
   size_t candidates = 0;  ///< candidate vertices the expansions looked at
   size_t expanded = 0;
   bool stopped = false;       ///< the stop condition fired (found: a path to g, not the best)

@@ -712,7 +712,10 @@ TEST(HvgProperty, ShadowsChangeOnlyTheTests) {
         for (size_t i = 0; i < r.path.size(); ++i) EXPECT_TRUE(sameBits(r.path[i], r0.path[i]));
         EXPECT_EQ(r.stats.edgesKept, r0.stats.edgesKept);
         EXPECT_EQ(r.stats.expanded, r0.stats.expanded);
-        EXPECT_LE(r.stats.edgesTested + r.stats.edgesShadowed, r0.stats.edgesTested);
+        // Both runs meet the same candidates; each is tested, hidden by a blocked box, or (here
+        // only) in a shadow or a shadowed box.
+        EXPECT_LE(r.stats.edgesTested + r.stats.edgesHidden,
+                  r0.stats.edgesTested + r0.stats.edgesHidden);
         EXPECT_EQ(r.stats.edgesTested, r1.stats.edgesTested);
         EXPECT_EQ(r.stats.edgesShadowed, r1.stats.edgesShadowed);
       }
@@ -725,6 +728,85 @@ TEST(HvgProperty, ShadowsChangeOnlyTheTests) {
   EXPECT_GT(instances, 45U);
   EXPECT_GT(hidden, 0U);
   EXPECT_LT(shadowTests, plainTests);
+}
+
+// The shortest s-g path of the recorded graph (every edge of V_HVG that passes the tangent and
+// pinch rules), by a Dijkstra with a state per free wedge of a pinch, as the engine's search.
+double shortestInGraph(const Grid& g, const HvgGraph& graph) {
+  const size_t n = graph.vertices.size();
+  std::vector<std::vector<size_t>> adj(n);
+  for (const auto& [i, j] : graph.edges) {
+    adj[i].push_back(j);
+    adj[j].push_back(i);
+  }
+  auto pinchMask = [&](size_t i) -> uint8_t {
+    const Point& p = graph.vertices[i];
+    if (i < 2 || !isLattice(p)) return 0;
+    const Vertex v = toVertex(p);
+    return g.isPinch(v.x, v.y) ? g.vertexMask(v.x, v.y) : 0;
+  };
+  std::vector<double> dist(2 * n, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, size_t>;  // state 2 * vertex + wedge
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  dist[0] = 0.0;
+  open.push({0.0, 0});
+  while (!open.empty()) {
+    const auto [d, s] = open.top();
+    open.pop();
+    if (d != dist[s]) continue;
+    const size_t u = s / 2;
+    if (u == 1) return d;
+    for (size_t v : adj[u]) {
+      const double dx = graph.vertices[v].x - graph.vertices[u].x;
+      const double dy = graph.vertices[v].y - graph.vertices[u].y;
+      if (pinchMask(u) && pinchWedge(pinchMask(u), dx, dy) != static_cast<int>(s % 2)) continue;
+      const int w = pinchMask(v) ? pinchWedge(pinchMask(v), -dx, -dy) : 0;
+      if (w < 0) continue;
+      const size_t t = 2 * v + static_cast<size_t>(w);
+      const double nd = d + std::hypot(dx, dy);
+      if (nd < dist[t]) {
+        dist[t] = nd;
+        open.push({nd, t});
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// The search skips candidates (boxes too far for the bound, buckets that cannot improve, blocked
+// boxes, shadows) without testing them: it must still find the shortest path of the whole graph
+// it searches (docs/algorithm.md, "The graph phase"). Fails if a skipped candidate was needed.
+TEST(HvgProperty, GraphSearchFindsTheShortestPathOfItsGraph) {
+  std::vector<std::unique_ptr<HvgEngine>> engines;
+  for (size_t shadows : {size_t{0}, std::numeric_limits<size_t>::max()}) {
+    HvgOptions o = opts(1);
+    o.recordGraph = true;
+    o.shadowThreshold = shadows;
+    engines.push_back(std::make_unique<HvgEngine>(o));
+  }
+  std::mt19937_64 rng(2027);
+  size_t found = 0;
+  for (int map = 0; map < 30; ++map) {
+    const int w = 30 + static_cast<int>(rng() % 80);
+    const int h = 30 + static_cast<int>(rng() % 80);
+    const Grid g = test::randomGrid(w, h, 0.05 + 0.025 * (map % 12), 1300 + map);
+    for (int q = 0; q < 5; ++q) {
+      const LatticePath lp = latticeDijkstra(g, randomFreeVertex(g, rng), randomFreeVertex(g, rng));
+      if (lp.size() < 3) continue;
+      for (const auto& e : engines) {
+        const HvgResult r = e->run(g, lp);
+        const double best = shortestInGraph(g, r.graph);
+        const std::string what = "map " + std::to_string(map) + " query " + std::to_string(q);
+        if (std::isfinite(r.stats.graphLength)) {
+          EXPECT_NEAR(r.stats.graphLength, best, 1e-9 * (best + 1.0)) << what;
+          ++found;
+        } else {
+          EXPECT_GE(best, r.inputLength * (1.0 - 1e-12)) << what;  // nothing under the bound
+        }
+      }
+    }
+  }
+  EXPECT_GT(found, 150U);
 }
 
 TEST(HvgProperty, TautInputsAreReproducedByTheGraph) {

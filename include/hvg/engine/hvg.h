@@ -52,6 +52,10 @@ struct HvgStats {
   /// Candidate edges rejected without a line-of-sight test because the blocked cells near the
   /// expanded vertex hide them (large graphs only; docs/algorithm.md, "Shadows and buckets").
   size_t edgesShadowed = 0;
+  /// Candidate edges rejected without a line-of-sight test because a box of blocked cells, grown
+  /// from the blocked cell an earlier test of the same expansion found, hides them (alone or with
+  /// their whole bucket; docs/algorithm.md, "Blocked boxes").
+  size_t edgesHidden = 0;
   size_t expanded = 0;  ///< A* states expanded
   /// Candidate vertices the expansions looked at (before the cheap filters; the hot loop's
   /// length, docs/algorithm.md "Where the time goes").
