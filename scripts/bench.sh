@@ -8,7 +8,7 @@
 #     --quick      a smoke run (under 10 minutes on 2 cores): one pair on the big maps, fewer queries
 #     --pairs N    far-apart pairs per generated map in experiments 1 and 2 (default: by size)
 #     --per-map N  scenario queries per map in experiments 3 and 4
-#     --only LIST  comma-separated subset of: size,density,cost,internals,memory,ompl
+#     --only LIST  comma-separated subset of: size,density,cost,internals,memory,ompl,batch
 # Environment: HVG_SHARED_MAPS (default ../shared/maps beside the checkout), HVG_BUILD_DIR
 # (default build/, which must be a Release build), HVG_BENCH_OUT (the CSV folder),
 # HVG_BENCH_IMAGES (the plots' folder). With either set, or --only, docs/ is left alone.
@@ -18,7 +18,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 QUICK=0
 PAIRS=""
 PER_MAP=""
-ONLY="size,density,cost,internals,memory,ompl"
+ONLY="size,density,cost,internals,memory,ompl,batch"
 PLOTS=1
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -43,7 +43,7 @@ if [ -f "$BUILD/CMakeCache.txt" ] && ! grep -q '^CMAKE_BUILD_TYPE:STRING=Release
   echo "bench.sh: $BUILD is not a Release build; set HVG_BUILD_DIR to another folder" >&2
   exit 2
 fi
-HVG_BUILD_DIR="$BUILD" bash "$ROOT/scripts/build.sh" paper_bench simplify_bench hvg_cli
+HVG_BUILD_DIR="$BUILD" bash "$ROOT/scripts/build.sh" paper_bench simplify_bench batch_bench hvg_cli
 BIN="$BUILD/bin"
 
 MAPS="${HVG_SHARED_MAPS:-$ROOT/../shared/maps}"
@@ -62,7 +62,7 @@ fi
 # Only a full run of every experiment into the default folders updates what docs/ shows.
 UPDATE_DOCS=0
 if [ $QUICK = 0 ] && [ -z "${HVG_BENCH_OUT:-}" ] && [ -z "${HVG_BENCH_IMAGES:-}" ] &&
-   [ "$ONLY" = "size,density,cost,internals,memory,ompl" ] && [ -z "$PAIRS$PER_MAP" ]; then
+   [ "$ONLY" = "size,density,cost,internals,memory,ompl,batch" ] && [ -z "$PAIRS$PER_MAP" ]; then
   UPDATE_DOCS=1
 fi
 CACHE="$ROOT/bench/results/maps"  # generated maps: deterministic, so made once
@@ -197,6 +197,13 @@ if wants ompl; then
     | tee "$OUT/ompl.txt"
 fi
 
+# 7. Batches: planMany with 1, 2, 4, ... workers on Berlin_0_512's whole scenario.
+if wants batch; then
+  step "7 batch: Berlin_0_512, jobs 1 to $(nproc)"
+  "$BIN/batch_bench" --map "$MAPS/street/512/Berlin_0_512.map" --csv "$OUT/batch.csv" \
+    $( [ $QUICK = 1 ] && echo --reps 1 --limit 600 || echo --reps 3 ) | tee "$OUT/batch.txt"
+fi
+
 if [ $PLOTS = 1 ]; then
   step "plots into $IMAGES, summary $OUT/summary.md"
   PY=/usr/bin/python3  # Debian's, which has python3-matplotlib (not a pyenv or venv python)
@@ -206,6 +213,10 @@ if [ $PLOTS = 1 ]; then
   if [ $UPDATE_DOCS = 1 ]; then
     "$PY" "$ROOT/scripts/plot_bench.py" --results "$OUT" --doc "$ROOT/docs/benchmarks.md"
     step "docs/benchmarks.md: tables rewritten from $OUT; update its prose and header to this run"
+  fi
+  if [ -f "$OUT/batch.csv" ]; then  # experiment 7: its plot and table (docs/benchmarks.md, "Batches")
+    "$PY" "$ROOT/scripts/plot_batch.py" --csv "$OUT/batch.csv" --image "$IMAGES/batch_scaling.png" \
+      --table "$IMAGES/batch.md"
   fi
 fi
 step "done in $(((SECONDS - T0) / 60)) min $(((SECONDS - T0) % 60)) s"

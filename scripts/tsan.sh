@@ -7,7 +7,8 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${HVG_TSAN_BUILD_DIR:-$ROOT/build-tsan}"
 LOG="${HVG_TSAN_LOG:-$BUILD/tsan.log}"
 TARGETS=(thread_pool_test hvg_test shared_grid_test shared_engine_test pool_lifetime_test
-         hvg_path_simplifier_test grid_hvg_planner_test grid_validity_test)
+         shared_search_test hvg_path_simplifier_test grid_hvg_planner_test grid_validity_test
+         plan_many_test)
 
 if [ ! -f "$BUILD/build.ninja" ]; then
   cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -23,6 +24,7 @@ fi
 # Only the targets above are built; the others' tests show up as *_NOT_BUILT and are skipped.
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 cd "$BUILD"
-# The docs' programs, doxygen and the install round trip are not built (or not threaded) here.
+# The docs' programs, doxygen and the install round trip are not built (or not threaded) here;
+# the "resource" tests set address-space limits that the TSan runtime cannot live with.
 ctest --output-on-failure --parallel "$(nproc)" --timeout 900 \
-  -E 'NOT_BUILT|^example_|^doc$|^outside_projects$' 2>&1 | tee "$LOG"
+  -E 'NOT_BUILT|^example_|^doc$|^outside_projects$' -LE resource 2>&1 | tee "$LOG"

@@ -5,8 +5,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "render/render.h"
-
 namespace hvg::cli {
 
 namespace {
@@ -37,7 +35,7 @@ nlohmann::ordered_json pathJson(const Path& path) {
 
 }  // namespace
 
-QueryRun runQuery(const Grid& grid, GridSearch& search, PostProcessor& post, const Vertex& start,
+QueryRun runQuery(const Grid& grid, GridSearch& search, PostStep& post, const Vertex& start,
                   const Vertex& goal) {
   QueryRun run;
   run.start = start;
@@ -70,7 +68,7 @@ std::string describeQuery(const Grid& grid, const QueryNames& names, const Query
   out << "post     " << names.post << ": length " << fixed(run.finalLength, 6)
       << change(s.length, run.finalLength) << ", " << run.finalPath.size() << " vertices, "
       << micros(run.post.micros) << "\n";
-  if (run.post.isHvg) out << "hvg      " << hvgLine(run.post.stats) << "\n";
+  if (run.post.hasHvgStats) out << "hvg      " << hvgLine(run.post.hvg) << "\n";
   out << "check    "
       << (run.check.valid() ? std::string("the final path is valid (validatePath)")
                             : "INVALID final path: " + run.check.message)
@@ -97,8 +95,8 @@ nlohmann::ordered_json queryJson(const Grid& grid, const QueryNames& names, cons
   if (!s.found) return j;
   nlohmann::ordered_json post = {
       {"length", run.finalLength}, {"vertices", run.finalPath.size()}, {"micros", run.post.micros}};
-  if (run.post.isHvg) {
-    const HvgStats& h = run.post.stats;
+  if (run.post.hasHvgStats) {
+    const HvgStats& h = run.post.hvg;
     post["hvg"] = {
         {"scan_micros", h.scanMicros},
         {"graph_micros", h.graphMicros},
@@ -128,10 +126,18 @@ nlohmann::ordered_json queryJson(const Grid& grid, const QueryNames& names, cons
   return j;
 }
 
-void drawQuery(const Grid& grid, const QueryNames& names, const QueryRun& run,
-               const std::string& file, bool svg) {
+PictureGeometry drawQuery(const RobotMap& map, const QueryNames& names, const QueryRun& run,
+                          const std::string& file, bool svg) {
+  const Grid& grid = map.grid;
   Drawing d;
   d.grid = &grid;
+  d.yUp = map.ros;
+  if (map.ros) d.frame = WorldFrame{map.info.originX, map.info.originY, map.info.resolution};
+  if (map.radiusCells > 0.0) {
+    d.original = &map.original;
+    d.inflatedLabel = "inflated for the robot's radius (" + exact(map.radiusCells) + " cells" +
+                      (map.ros ? ", " + exact(map.radius) + " m)" : ")");
+  }
   d.title = std::filesystem::path(names.map).filename().string() + " (" +
             std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
             "): " + names.planner + " + " + names.post;
@@ -149,13 +155,13 @@ void drawQuery(const Grid& grid, const QueryNames& names, const QueryRun& run,
           finalPathLayer(run.finalPath, names.post + ": " + fixed(run.finalLength, 3) +
                                             change(s.length, run.finalLength) + ", " +
                                             std::to_string(run.finalPath.size()) + " vertices"));
-    if (run.post.isHvg && !run.post.graph.vertices.empty()) d.graph = &run.post.graph;
+    if (run.post.hasHvgStats && !run.post.graph.vertices.empty()) d.graph = &run.post.graph;
     std::string timing = "search " + micros(run.searchMicros);
     if (names.post != "none") timing += ", " + names.post + " " + micros(run.post.micros);
-    if (run.post.isHvg)
-      timing += " (scans " + micros(run.post.stats.scanMicros) + ", graph " +
-                micros(run.post.stats.graphMicros) + ", search " +
-                micros(run.post.stats.searchMicros) + ")";
+    if (run.post.hasHvgStats)
+      timing += " (scans " + micros(run.post.hvg.scanMicros) + ", graph " +
+                micros(run.post.hvg.graphMicros) + ", search " + micros(run.post.hvg.searchMicros) +
+                ")";
     d.notes.push_back(timing);
     if (!run.check.valid()) d.notes.push_back("INVALID final path: " + run.check.message);
   }
@@ -163,6 +169,12 @@ void drawQuery(const Grid& grid, const QueryNames& names, const QueryRun& run,
     writeSvg(d, file);
   else
     writePng(d, file);
+  return pictureGeometry(d);
+}
+
+nlohmann::ordered_json pictureJson(const PictureGeometry& g) {
+  return {{"width", g.width},      {"height", g.height},   {"cell_pixels", g.cellPixels},
+          {"map_left", g.originX}, {"map_top", g.originY}, {"y_up", g.yUp}};
 }
 
 }  // namespace hvg::cli

@@ -33,7 +33,7 @@ std::string fmtPoint(const Point& p) {
   return os.str();
 }
 
-// Without validation the engine still refuses points it cannot index the grid with.
+// Points the engine cannot index the grid with.
 void checkInRange(const Grid& grid, const Path& path) {
   for (size_t i = 0; i < path.size(); ++i) {
     const Point& p = path[i];
@@ -72,6 +72,17 @@ void chooseOutput(const Grid& grid, const Path& path,
   r.stats.returnedInput = true;
 }
 
+// The options' ranges (hvg.h), checked before any thread is made.
+const HvgOptions& checked(const HvgOptions& o) {
+  if (o.threads > HvgOptions::kMaxThreads)
+    throw Error("HvgOptions::threads " + std::to_string(o.threads) + " must be in 0.." +
+                std::to_string(HvgOptions::kMaxThreads));
+  if (o.parallelThreshold > HvgOptions::kMaxParallelThreshold)
+    throw Error("HvgOptions::parallelThreshold " + std::to_string(o.parallelThreshold) +
+                " must be at most 2^60 (which already means never in parallel)");
+  return o;
+}
+
 }  // namespace
 
 namespace detail {
@@ -90,7 +101,7 @@ struct EngineCache {
   uint64_t scans = 0;  // scans made on it without tables
 
   std::shared_ptr<const ScanTables> tablesFor(const Grid& grid, size_t newScans,
-                                              const StopCondition& stop, double& builtMicros) {
+                                              double& builtMicros) {
     {
       const std::lock_guard<std::mutex> lock(mutex);
       if (tables && tables->matches(grid)) return tables;
@@ -103,8 +114,7 @@ struct EngineCache {
       scans += newScans;
       if (scans * kCellsPerScan < cells) return nullptr;
     }
-    auto built = std::make_shared<ScanTables>();
-    if (!buildScanTables(grid, stop, *built)) return nullptr;  // stopped: scan without them
+    auto built = std::make_shared<const ScanTables>(buildScanTables(grid));
     builtMicros = built->buildMicros;
     const std::lock_guard<std::mutex> lock(mutex);
     tables = built;
@@ -121,7 +131,7 @@ std::vector<ScanStop> scanStep(const Grid& grid, const std::vector<detail::ScanO
                                detail::EngineCache* cache, ThreadPool* pool, size_t threshold,
                                const StopCondition& stop, HvgStats& stats) {
   const std::shared_ptr<const detail::ScanTables> tables =
-      cache ? cache->tablesFor(grid, origins.size(), stop, stats.tableMicros) : nullptr;
+      cache ? cache->tablesFor(grid, origins.size(), stats.tableMicros) : nullptr;
   stats.scansFromTables = tables != nullptr;
   return tables ? detail::runScans(grid, *tables, origins, pool, threshold, stop)
                 : detail::runScans(grid, origins, pool, threshold, stop);
@@ -142,7 +152,7 @@ void recordSearch(const detail::GraphSearch& found, HvgStats& stats) {
 }  // namespace
 
 HvgEngine::HvgEngine(HvgOptions options)
-    : options_(options),
+    : options_(checked(options)),
       pool_(std::make_unique<ThreadPool>(options.threads)),
       cache_(std::make_unique<detail::EngineCache>()) {}
 
@@ -165,11 +175,15 @@ HvgResult HvgEngine::run(const Grid& grid, const Path& path, const StopCondition
   HvgResult r;
   r.stats.inputPoints = path.size();
   if (path.empty()) return r;
+  // The refusals in O(points) come before the validation, which walks every segment: a point
+  // outside the map (validatePath names it too) and a path over the crossing limit.
+  const double raw = detail::rawCrossings(path);
+  if (!options_.validateInput || !(raw <= static_cast<double>(detail::kMaxRawCrossings)))
+    checkInRange(grid, path);
+  detail::checkCrossingLimit(raw);
   if (options_.validateInput) {
     const PathCheck check = validatePath(grid, path);
     if (!check.valid()) throw Error("HVG input is not a valid path: " + check.message);
-  } else {
-    checkInRange(grid, path);
   }
   r.inputLength = pathLength(path);
   const Point s = path.front();

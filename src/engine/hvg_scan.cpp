@@ -165,16 +165,14 @@ std::vector<ScanOrigin> scanOrigins(const PathCrossings& crossings) {
 namespace {
 
 // The stop words of lines 0 .. lines - 1 of one family (line k between the strips bits(k - 1) and
-// bits(k)); false if stop fired first.
+// bits(k)).
 template <class Bits>
-bool fillLines(size_t lines, size_t words, Bits bits, const StopCondition& stop,
-               std::vector<uint64_t>& forward, std::vector<uint64_t>& backward,
-               std::vector<uint64_t>& corner) {
+void fillLines(size_t lines, size_t words, Bits bits, std::vector<uint64_t>& forward,
+               std::vector<uint64_t>& backward, std::vector<uint64_t>& corner) {
   forward.resize(lines * words);
   backward.resize(lines * words);
   corner.resize(lines * words);
   for (size_t k = 0; k < lines; ++k) {
-    if (k % 64 == 0 && stop()) return false;
     const uint64_t* p = bits(static_cast<int>(k) - 1);
     const uint64_t* q = bits(static_cast<int>(k));
     for (size_t w = 0; w < words; ++w) {
@@ -184,36 +182,27 @@ bool fillLines(size_t lines, size_t words, Bits bits, const StopCondition& stop,
       corner[k * words + w] = lw.convex;
     }
   }
-  return true;
 }
 
 }  // namespace
 
-bool buildScanTables(const Grid& grid, const StopCondition& stop, ScanTables& t) {
+ScanTables buildScanTables(const Grid& grid) {
   const auto start = std::chrono::steady_clock::now();
+  ScanTables t;
   t.gridId = grid.id();
   t.revision = grid.revision();
   t.rowWords = grid.rowWords();
   t.colWords = grid.columnWords();
   if (!grid.empty()) {
-    if (!fillLines(
-            static_cast<size_t>(grid.height()) + 1, t.rowWords,
-            [&](int y) { return grid.rowBits(y); }, stop, t.rowForward, t.rowBackward,
-            t.rowCorner) ||
-        !fillLines(
-            static_cast<size_t>(grid.width()) + 1, t.colWords,
-            [&](int x) { return grid.columnBits(x); }, stop, t.colForward, t.colBackward,
-            t.colCorner))
-      return false;
+    fillLines(
+        static_cast<size_t>(grid.height()) + 1, t.rowWords, [&](int y) { return grid.rowBits(y); },
+        t.rowForward, t.rowBackward, t.rowCorner);
+    fillLines(
+        static_cast<size_t>(grid.width()) + 1, t.colWords,
+        [&](int x) { return grid.columnBits(x); }, t.colForward, t.colBackward, t.colCorner);
   }
   t.buildMicros =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-  return true;
-}
-
-ScanTables buildScanTables(const Grid& grid) {
-  ScanTables t;
-  buildScanTables(grid, StopCondition{}, t);
   return t;
 }
 

@@ -40,8 +40,10 @@ namespace ompl
             States are read from a RealVectorStateSpace (its first two coordinates) or an
             SE2StateSpace (x and y; the yaw does not matter to the grid). All geometric decisions
             are taken in cell units with hvg's exact predicates. The only rounding is in the map
-            from the world to cell units: c = (w - x0) / r in double precision, then snapped to the
-            nearest integer when it lies within getSnapTolerance() cells of it. Every class of the
+            from the world to cell units, relative to the origin: c = (w - x0) / r in double
+            precision, then snapped to the nearest integer when it lies within getSnapTolerance()
+            cells of it (by default frameTolerance(), which grows with the map's distance from the
+            world origin, so that UTM-like frames work as well as frames at 0). Every class of the
             plugin reads states through toCell(), so they all see the same geometry. The snap
             makes lattice vertices (the corners that tautened paths wrap around) survive the
             round trip cell -> world -> cell exactly, whatever the resolution; without it, a corner
@@ -61,7 +63,9 @@ namespace ompl
 
             /** \brief A grid whose lower-left corner is at (originX, originY) in the world, with
                 cells resolution metres wide. Throws ompl::Exception if resolution is not a
-                positive finite number or an origin coordinate is not finite. */
+                positive finite number, an origin coordinate is not finite, or the frame is so far
+                from the world origin that frameTolerance() exceeds MAX_FRAME_TOLERANCE (0.001 m
+                cells beyond about 2e9 m, 0.05 m cells beyond about 7e10 m). */
             GridMap(hvg::Grid grid, double originX = 0.0, double originY = 0.0, double resolution = 1.0);
 
             /** \brief The occupancy grid (cell units). */
@@ -88,8 +92,8 @@ namespace ompl
                 return resolution_;
             }
 
-            /** \brief Cell coordinates within this distance of an integer are snapped to it
-                (default 1e-9 cells; 0 disables snapping). */
+            /** \brief Cell coordinates within this distance of an integer are snapped to it. The
+                default is frameTolerance() of the map's frame; 0 disables snapping. */
             double getSnapTolerance() const
             {
                 return snapTolerance_;
@@ -97,6 +101,25 @@ namespace ompl
 
             /** \brief Throws ompl::Exception unless 0 <= tolerance < 0.5. */
             void setSnapTolerance(double tolerance);
+
+            /** \brief The smallest default snap tolerance, in cells (frames near the world origin). */
+            static constexpr double MIN_SNAP_TOLERANCE = 1e-9;
+
+            /** \brief The largest frameTolerance() the constructor accepts, in cells: beyond it the
+                world's doubles no longer resolve a thousandth of a cell. */
+            static constexpr double MAX_FRAME_TOLERANCE = 1e-3;
+
+            /** \brief The default snap tolerance of a width x height grid at (originX, originY) with
+                \e resolution metres per cell: four times the rounding of the world <-> cell
+                conversion, in cells (the spacing of doubles at the farthest coordinate of the map,
+                divided by the resolution, plus the division's relative error, 2^-52, times the
+                longer side in cells), and at least MIN_SNAP_TOLERANCE. 1e-9 near the origin;
+                7.5e-8 at 5e6 m with 0.05 m cells; 7.5e-6 at 1e7 m with 0.001 m cells. */
+            static double frameTolerance(int width, int height, double originX, double originY, double resolution);
+
+            /** \brief The largest absolute world coordinate (metres) of a width x height grid's
+                corners at (originX, originY) with \e resolution metres per cell. */
+            static double farthestCoordinate(int width, int height, double originX, double originY, double resolution);
 
             /** \brief How new SE2 states get their yaw. */
             YawMode getYawMode() const
@@ -131,8 +154,22 @@ namespace ompl
                 PathGeometric::length(), it ignores the yaw of SE2 states. */
             double planarLength(const geometric::PathGeometric &path) const;
 
-            /** \brief True if \e space is one this class reads states from. */
+            /** \brief True if every class of the plugin works on \e space: a RealVectorStateSpace
+                (dimension >= 2) or an SE2StateSpace whose motions are the straight x-y segments
+                between states (whyUnsupported() is empty). */
             static bool isSupportedSpace(const StateSpace *space);
+
+            /** \brief "" if isSupportedSpace(space), else why not and what to use instead: the
+                space is neither RealVector (dimension >= 2) nor SE2, or it is car-like (Dubins,
+                Reeds-Shepp, or any subclass whose interpolate() leaves the straight x-y segment, or
+                whose distance() is not its base class's, on probe motions inside its bounds). The
+                classes that check or write motions throw ompl::Exception with this text. */
+            static std::string whyUnsupported(const StateSpace *space);
+
+            /** \brief True if this class reads x-y points from the states of \e space (RealVector of
+                dimension >= 2, or any SE2StateSpace, car-like ones included): what
+                GridValidityChecker needs, since a state's validity is its point's. */
+            static bool readsPoints(const StateSpace *space);
 
             /** \brief A RealVectorStateSpace(2) whose bounds are the map's extent. */
             StateSpacePtr makeRealVectorStateSpace() const;
@@ -191,47 +228,38 @@ namespace ompl
             GridMapPtr inflated(double radius,
                                 hvg::InflateBorder border = hvg::InflateBorder::kOutsideIsObstacle) const;
 
-            // ---- Shared by HVGPathSimplifier and GridHVG: writing cell paths, map, engine ----
+            /** \brief The largest thread count the plugin's classes accept (0 means one per hardware
+                thread): GridHVG::setThreads(), HVGPathSimplifier::setThreads(). */
+            static constexpr unsigned MAX_THREADS = 1024;
+
+            // ---- Plumbing of HVGPathSimplifier and GridHVG, kept for programs written against
+            // earlier versions; the plugin itself no longer calls these.
 
             /** \brief Writes the cell path \e cells into \e path, whose first and last state objects are
-                kept (cells.front() and cells.back() must be their points): the states between them
-                are replaced by new ones, allocated through \e si, at cells[1 .. n-2].
-
-                Each new state starts as a copy of the first one; then its x and y are set
-                (setCellPoint), the coordinates of a RealVectorStateSpace beyond the first two are
-                interpolated linearly from the first state's to the last state's by x-y arc length
-                along the new path, and the yaw of SE2 states follows getYawMode() (assignYaw).
-
-                The written path is read back through cellPoint() and checked with
-                hvg::validatePath. If the conversion to the world frame made it invalid, the new
-                states are freed, \e path is left as it was, and the failed check is returned.
-                Otherwise the replaced states are appended to \e removed: the caller frees them, or
-                not (PathSimplifier::freeStates()). */
+                kept (cells.front() and cells.back() must be their points), and re-checks it in the
+                world frame: on failure \e path is left as it was and the failed check is returned,
+                else the replaced states are appended to \e removed (docs/ompl.md, "HVGPathSimplifier").
+                \deprecated Plumbing of HVGPathSimplifier and GridHVG; call HVGPathSimplifier::hvg(). */
             hvg::PathCheck writeCellPath(const SpaceInformation &si, geometric::PathGeometric &path,
                                          const std::vector<hvg::Point> &cells, std::vector<State *> &removed) const;
 
             /** \brief \e given if not null, else the map of the GridValidityChecker of \e si (null if
-                it has none). */
+                it has none).
+                \deprecated Plumbing; HVGPathSimplifier::getGridMap() says which map hvg() uses. */
             static GridMapPtr find(const GridMapPtr &given, const SpaceInformation &si);
 
-            /** \brief The largest thread count the plugin's classes accept (0 means one per hardware
-                thread). */
-            static constexpr unsigned MAX_THREADS = 1024;
-
             /** \brief An HVG engine with \e threads workers (0 = one per hardware thread); with
-                \e validateInput false, the caller has validated the paths (and reported why not).
-                Throws ompl::Exception if threads > MAX_THREADS. */
+                \e validateInput false, the caller has validated the paths. Throws ompl::Exception if
+                threads > MAX_THREADS.
+                \deprecated Plumbing; construct an hvg::HvgEngine. */
             static std::unique_ptr<hvg::HvgEngine> makeEngine(unsigned threads, bool validateInput);
 
             /** \brief As makeEngine(), an hvg::HvgPlus (HVG, then ANYA) whose HVG engine has the
-                same options. Throws ompl::Exception if threads > MAX_THREADS. */
+                same options. Throws ompl::Exception if threads > MAX_THREADS.
+                \deprecated Plumbing; construct an hvg::HvgPlus. */
             static std::unique_ptr<hvg::HvgPlus> makeHvgPlus(unsigned threads, bool validateInput);
 
         private:
-            /** Linear interpolation, by x-y arc length, of the coordinates beyond x and y of the
-                states strictly between the first and the last (RealVectorStateSpace(n > 2) only). */
-            void interpolateOtherCoordinates(const StateSpace *space, geometric::PathGeometric &path) const;
-
             double toWorldCoordinate(double c, double origin) const;
             double toCellCoordinate(double w, double origin) const;
 
@@ -239,7 +267,7 @@ namespace ompl
             double originX_;
             double originY_;
             double resolution_;
-            double snapTolerance_{1e-9};
+            double snapTolerance_{MIN_SNAP_TOLERANCE};
             YawMode yawMode_{YAW_INTERPOLATE};
         };
     }  // namespace base

@@ -14,6 +14,16 @@
 
 namespace ompl
 {
+    /// @cond IGNORE
+    namespace base
+    {
+        namespace gridsupport
+        {
+            struct Engines;
+        }
+    }  // namespace base
+    /// @endcond
+
     namespace geometric
     {
         /// @cond IGNORE
@@ -51,6 +61,12 @@ namespace ompl
 
             ~HVGPathSimplifier() override;
 
+            /** \brief Not copyable (a simplifier owns its engines and their threads). */
+            HVGPathSimplifier(const HVGPathSimplifier &) = delete;
+
+            /** \brief Not copyable. */
+            HVGPathSimplifier &operator=(const HVGPathSimplifier &) = delete;
+
             /** \brief Tautens \e path in place. The result is valid, and in the x-y plane never longer
                 than the shortest path homotopic to the input; it may be shorter than that, in
                 another homotopy class (an input that loops round an obstacle may lose the loop).
@@ -66,8 +82,17 @@ namespace ompl
                 rules, or no grid is known, the path is left untouched, an OMPL_WARN says why
                 (positions in cell units), and false is returned. The written path is re-checked
                 after its conversion to the world frame; should rounding ever make it invalid, the
-                input is kept (with a warning). */
+                input is kept (with a warning). Throws ompl::Exception for a car-like space
+                (GridMap::whyUnsupported()): its states are joined by curves, not the segments HVG
+                writes. */
             bool hvg(PathGeometric &path);
+
+            /** \brief As hvg(path), within the time \e ptc allows, as OMPL's simplify(path, ptc):
+                the engine checks \e ptc between its scans and between the expansions of its graph
+                search, and returns soon after it fires with the best valid path it has found, never
+                longer than the input (the input itself if none); getLastHvgStats().stopped then says
+                so. A condition that never fires gives hvg(path)'s result. */
+            bool hvg(PathGeometric &path, const base::PlannerTerminationCondition &ptc);
 
             /** \brief As hvg(), with hvg::HvgPlus: after HVG, an exact any-angle search (ANYA)
                 between the path's ends, which may end in another homotopy class (ends that are
@@ -79,6 +104,10 @@ namespace ompl
                 The state objects, freeing (freeStates()), warnings and return value are those of
                 hvg(); getLastHvgStats() gives the HVG part's statistics. */
             bool hvgPlus(PathGeometric &path);
+
+            /** \brief As hvgPlus(path), within the time \e ptc allows (as hvg(path, ptc); the exact
+                search after HVG stops too, and HVG's result is kept if it has not finished). */
+            bool hvgPlus(PathGeometric &path, const base::PlannerTerminationCondition &ptc);
 
             /** \brief hvg() does not look for shorter homotopy classes, and OMPL's shortcutting may
                 reach one (when a shortcut jumps over an obstacle the input winds around). This
@@ -95,8 +124,16 @@ namespace ompl
                 otherwise (the copies' own states are always freed). */
             bool hvgWithShortcuts(PathGeometric &path);
 
+            /** \brief As hvgWithShortcuts(path), within the time \e ptc allows: the copy is shortcut
+                by simplify(copy, ptc, false) instead of simplifyMax(), both HVG runs stop as in
+                hvg(path, ptc), and the shortcut candidate is skipped if \e ptc fired during the first
+                run. The result is valid and never longer than the input; getLastHvgStats().stopped
+                says whether \e ptc cut the call short. */
+            bool hvgWithShortcuts(PathGeometric &path, const base::PlannerTerminationCondition &ptc);
+
             /** \brief The statistics of the last hvg() call that ran the engine (for
-                hvgWithShortcuts(), those of the candidate kept). */
+                hvgWithShortcuts(), those of the candidate kept). With a termination condition,
+                stopped says whether it cut the call short. */
             const hvg::HvgStats &getLastHvgStats() const
             {
                 return lastStats_;
@@ -126,16 +163,29 @@ namespace ompl
 
         private:
             /** hvg() (or hvgPlus() if \e plus) without freeing: the replaced states are appended
-                to \e removed. */
-            bool tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus = false);
+                to \e removed. The engine gives up soon after \e stop fires. */
+            bool tauten(PathGeometric &path, std::vector<base::State *> &removed, bool plus,
+                        const hvg::StopCondition &stop);
+
+            /** tauten(), then the replaced states freed if freeStates(). */
+            bool tautenAndRelease(PathGeometric &path, bool plus, const hvg::StopCondition &stop);
+
+            /** hvgWithShortcuts(), with \e ptc if not null. */
+            bool withShortcuts(PathGeometric &path, const base::PlannerTerminationCondition *ptc);
+
+            /** Makes \e path the states of \e best: the first state object is kept, and the last
+                too unless \e best ends elsewhere; the replaced ones are appended to \e removed. */
+            void adopt(PathGeometric &path, const PathGeometric &best, std::vector<base::State *> &removed) const;
 
             /** Frees \e states if \e free, and empties the list either way. */
             void release(std::vector<base::State *> &states, bool free) const;
 
+            /** The engines of a simplifier (input validated by the caller). */
+            static std::shared_ptr<base::gridsupport::Engines> newEngines();
+
             base::GridMapPtr map_;
             unsigned threads_{1};
-            std::unique_ptr<hvg::HvgEngine> engine_;
-            std::unique_ptr<hvg::HvgPlus> plus_;
+            std::shared_ptr<base::gridsupport::Engines> engines_{newEngines()};
             hvg::HvgStats lastStats_;
         };
 
