@@ -105,7 +105,7 @@ class Grid {
 
   /// The word view of one line of cells (a row or a column): word(c) holds cells c .. c + 63 of
   /// the line, bit k = cell c + k, 1 = blocked; cells outside the map (any c, or a line outside)
-  /// read blocked. Scanners use this (and the run queries below) instead of the raw bits.
+  /// read blocked. Searches use it; the scans and segment tests read rowBits()/columnBits().
   class LineView {
    public:
     /// Cells c .. c + 63 of the line, bit k = cell c + k (1 = blocked).
