@@ -222,9 +222,13 @@ bool alongLine(const uint64_t* p, const uint64_t* q, int64_t c0, int64_t c1) {
   const int64_t hi = c1;
   const auto first = static_cast<size_t>(lo) >> 6;
   const auto last = static_cast<size_t>(hi) >> 6;
+  // The word after the last is read only when its bit 0 is the cell after vertex hi: past the
+  // strip's end otherwise (the border row or column is the last in memory).
+  const bool needNext = (hi & 63) == 63;
   for (size_t w = first;; ++w) {
-    const uint64_t p1 = (p[w] >> 1) | (p[w + 1] << 63);
-    const uint64_t q1 = (q[w] >> 1) | (q[w + 1] << 63);
+    const bool next = w != last || needNext;
+    const uint64_t p1 = (p[w] >> 1) | (next ? p[w + 1] << 63 : 0);
+    const uint64_t q1 = (q[w] >> 1) | (next ? q[w + 1] << 63 : 0);
     uint64_t bad = (p[w] | p1) & (q[w] | q1);
     if (w == first) bad &= ~uint64_t{0} << (lo & 63);
     if (w == last) return (bad & (~uint64_t{0} >> (63 - (hi & 63)))) == 0;

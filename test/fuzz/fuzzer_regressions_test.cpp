@@ -57,7 +57,7 @@ size_t replay(const Target& target, const char* folder) {
 TEST(FuzzerRegressions, SeedsAndCrashInputsPassEveryTargetsProperty) {
   for (const Target& t : kTargets) {
     EXPECT_GE(replay(t, "corpus"), 3U) << t.name << " seeds";
-    replay(t, "regressions");  // none yet: no fuzzer has found a crash (docs/testing.md)
+    replay(t, "regressions");  // every input a fuzzer failed on (docs/testing.md)
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "hvg/domain/line_of_sight.h"
 #include "support/test_support.h"
@@ -103,6 +104,26 @@ TEST(LineOfSight, MapBorder) {
   // Bottom border beside a blocked cell: (1, 0) in row 0.
   const Grid b = gridFromRows({".@.", "..."});
   expectRule(b, {0, 0}, {3, 0}, SegmentRule::kBetweenBlockedCells, 1, 0);
+}
+
+// Segments along the last row and column of the bordered bits, for widths and heights around
+// a word: the strip tests must not read past the grid's memory (the sanitizer suites check it).
+TEST(LineOfSight, AlongTheFarBordersOfEverySize) {
+  for (const int w : {1, 2, 3, 61, 62, 63, 64, 65, 127, 128})
+    for (const int h : {1, 2, 63, 64, 65}) {
+      SCOPED_TRACE(std::to_string(w) + " x " + std::to_string(h));
+      Grid g(w, h);
+      EXPECT_TRUE(lineOfSight(g, Vertex{0, h}, Vertex{w, h}));
+      EXPECT_TRUE(lineOfSight(g, Vertex{w, 0}, Vertex{w, h}));
+      EXPECT_TRUE(lineOfSight(g, Vertex{w - 1, h}, Vertex{w, h}));
+      EXPECT_TRUE(lineOfSight(g, Vertex{w, h - 1}, Vertex{w, h}));
+      g.setBlocked(w - 1, h - 1, true);
+      EXPECT_FALSE(lineOfSight(g, Vertex{0, h}, Vertex{w, h}));
+      EXPECT_FALSE(lineOfSight(g, Vertex{w, 0}, Vertex{w, h}));
+      EXPECT_EQ(lineOfSight(g, Point{0.0, static_cast<double>(h)},
+                            Point{static_cast<double>(w), static_cast<double>(h)}),
+                checkSegment(g, Vertex{0, h}, Vertex{w, h}).valid());
+    }
 }
 
 TEST(LineOfSight, GrazingConvexCorners) {
