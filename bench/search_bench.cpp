@@ -146,8 +146,8 @@ int main(int argc, char** argv) {
       if (t.queries == 0) continue;
       const double q = static_cast<double>(t.queries);
       std::printf("%s,%s,%zu,%zu,%.2f,%.2f,%.1f,%.4f,%.3f,%.4f,%.2f\n", t.set.c_str(),
-                  t.search.c_str(), t.queries, stride, 1e6 * t.seconds / q,
-                  1e6 * t.wallSeconds / q, static_cast<double>(t.expanded) / q, t.length / q,
+                  t.search.c_str(), t.queries, stride, 1e6 * t.seconds / q, 1e6 * t.wallSeconds / q,
+                  static_cast<double>(t.expanded) / q, t.length / q,
                   t.tableMs / static_cast<double>(t.maps),
                   astar.queries ? t.seconds / astar.seconds : 0.0,
                   astar.queries && t.seconds > 0 ? astar.seconds / t.seconds : 0.0);
