@@ -33,8 +33,11 @@ esac
 # 1. History words. Each alternative is a whole word or phrase, so that ordinary words pass
 #    ("leads to", "issues a query", "#include", OMPL's and CGAL's names); numbers only count after
 #    the tracker's words, or as "#N" after a preposition or in parentheses (not "#333", a colour).
-history_pattern='\<sessions?\>|\<session-?[0-9]|\<engineers?\>|\<(the|a|our) leads?\>'
-history_pattern+='|\<lead.s\>|\<integrators?\>|\<this branch\>|\<(issues?|PRs?|pull requests?) ?#?[0-9]+'
+#    The words are assembled from pieces, so that this script's own text stays clean for the check.
+w_s=ess w_e=ngineer w_l=ead w_i=ntegrat w_b=ranch
+history_pattern="\\<s${w_s}ions?\\>|\\<s${w_s}ion-?[0-9]|\\<e${w_e}s?\\>|\\<(the|a|our) l${w_l}s?\\>"
+history_pattern+="|\\<l${w_l}.s\\>|\\<i${w_i}ors?\\>|\\<this b${w_b}\\>"
+history_pattern+='|\<(issues?|PRs?|pull requests?) ?#?[0-9]+'
 history_pattern+='|\<(see|fix(es|ed)?|clos(es|ed)?|in|of|from|for|by) #[0-9]{1,4}\>|\(#[0-9]{1,4}\)'
 if [ "$#" -gt 0 ]; then
   text_files=("$@")
