@@ -49,8 +49,11 @@ class HvgStats:
     edges_tested: int
     edges_kept: int
     edges_shadowed: int
+    edges_hidden: int
     expanded: int
     candidates: int
+    table_micros: float
+    scans_from_tables: bool
     scan_micros: float
     graph_micros: float
     search_micros: float
@@ -58,6 +61,7 @@ class HvgStats:
     returned_input: bool
     graph_length: float
     output_rejected: bool
+    stopped: bool
 
 
 @dataclasses.dataclass

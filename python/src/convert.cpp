@@ -127,8 +127,11 @@ py::dict hvgStatsDict(const HvgStats& s) {
   d["edges_tested"] = s.edgesTested;
   d["edges_kept"] = s.edgesKept;
   d["edges_shadowed"] = s.edgesShadowed;
+  d["edges_hidden"] = s.edgesHidden;
   d["expanded"] = s.expanded;
   d["candidates"] = s.candidates;
+  d["table_micros"] = s.tableMicros;
+  d["scans_from_tables"] = s.scansFromTables;
   d["scan_micros"] = s.scanMicros;
   d["graph_micros"] = s.graphMicros;
   d["search_micros"] = s.searchMicros;
@@ -136,6 +139,7 @@ py::dict hvgStatsDict(const HvgStats& s) {
   d["returned_input"] = s.returnedInput;
   d["graph_length"] = s.graphLength;
   d["output_rejected"] = s.outputRejected;
+  d["stopped"] = s.stopped;
   return d;
 }
 

@@ -105,6 +105,7 @@ def test_hvg_statistics_and_hvgplus(berlin):
     assert isinstance(r.hvg, hvg.HvgStats)
     assert r.hvg.graph_vertices > 2 and r.hvg.edges_kept <= r.hvg.edges_tested
     assert r.hvg.input_points == len(grid_path) and not r.hvg.returned_input
+    assert not r.hvg.stopped and r.hvg.table_micros >= 0.0 and r.hvg.edges_hidden >= 0
     plus = hvg.hvgplus(berlin, grid_path)
     assert plus.length <= r.length + 1e-9 and isinstance(plus.plus, hvg.HvgPlusStats)
     assert plus.plus.hvg_length == pytest.approx(r.length)
