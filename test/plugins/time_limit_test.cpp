@@ -69,7 +69,8 @@ TEST(GridHvgTimeLimit, FiveMillisecondsStopAStarOnA2000Map) {
   const Clocks clocks;
   const ob::PlannerStatus status = ss->solve(0.005);
   const double cpu = clocks.cpuMs();
-  EXPECT_LT(cpu, 60.0) << "solve(0.005) took " << cpu << " ms of CPU";
+  EXPECT_LT(cpu, 60.0 * hvg::test::kSanitizerSlowdown)
+      << "solve(0.005) took " << cpu << " ms of CPU";
   EXPECT_LT(clocks.wallMs(), kHangMs);
   // The full A* search expands about 1.2 million vertices: it cannot finish in 5 ms.
   EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
@@ -194,7 +195,8 @@ TEST_F(SimplifierTimeLimit, OneMillisecondReturnsAValidPathNoLonger) {
     const Clocks clocks;
     (simplifier.*call)(path, ptc);
     const double cpu = clocks.cpuMs();
-    EXPECT_LT(cpu, 30.0) << name << "(path, 1 ms) took " << cpu << " ms of CPU";
+    EXPECT_LT(cpu, 30.0 * hvg::test::kSanitizerSlowdown)
+        << name << "(path, 1 ms) took " << cpu << " ms of CPU";
     EXPECT_LT(clocks.wallMs(), kHangMs);
     EXPECT_TRUE(simplifier.getLastHvgStats().stopped);
     const hvg::Path cells = map->cellPath(path);
